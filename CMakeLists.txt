@@ -29,6 +29,7 @@ find_package(nlohmann_json REQUIRED)
 find_package(OpenMP REQUIRED)
 find_package(BLAS REQUIRED)
 find_package(LAPACK REQUIRED)
+find_library(LAPACKE_LIBRARY lapacke REQUIRED)
 
 # The pipeline, one static library per layer; a layer links only the layers below it
 # (tests/layering_test.cmake checks the #include lines obey the same order).
@@ -43,7 +44,7 @@ endfunction()
 seakeep_layer(core DEPENDS Eigen3::Eigen fmt::fmt OpenMP::OpenMP_CXX)
 seakeep_layer(geometry DEPENDS seakeep_core)
 seakeep_layer(kernels DEPENDS seakeep_geometry)
-seakeep_layer(bem DEPENDS seakeep_kernels)
+seakeep_layer(bem DEPENDS seakeep_kernels ${LAPACKE_LIBRARY} ${LAPACK_LIBRARIES} ${BLAS_LIBRARIES})
 seakeep_layer(steady DEPENDS seakeep_bem)
 seakeep_layer(io DEPENDS seakeep_steady yaml-cpp nlohmann_json::nlohmann_json)
 

@@ -1,0 +1,28 @@
+#include "bem/dense_lu.hpp"
+
+#include <fmt/format.h>
+#include <lapacke.h>
+
+#include <stdexcept>
+
+namespace seakeep {
+
+DenseLu::DenseLu(DenseMatrix matrix) : factors_(std::move(matrix)) {
+  if (factors_.rows() != factors_.cols()) throw std::invalid_argument("DenseLu: matrix not square");
+  const int n = int(factors_.rows());
+  pivots_.resize(size_t(n));
+  // Eigen's default storage is column-major, as LAPACK wants it.
+  const int info = LAPACKE_dgetrf(LAPACK_COL_MAJOR, n, n, factors_.data(), n, pivots_.data());
+  if (info > 0)
+    throw std::runtime_error(fmt::format("LU factorisation: the matrix is singular (pivot {})", info));
+  if (info < 0) throw std::runtime_error(fmt::format("LU factorisation: bad argument {}", -info));
+}
+
+DenseVector DenseLu::solve(const DenseVector& rhs) const {
+  DenseVector x = rhs;
+  const int n = int(factors_.rows());
+  LAPACKE_dgetrs(LAPACK_COL_MAJOR, 'N', n, 1, factors_.data(), n, pivots_.data(), x.data(), n);
+  return x;
+}
+
+}  // namespace seakeep

@@ -1,0 +1,37 @@
+#include "steady/free_surface_condition.hpp"
+
+namespace seakeep {
+
+std::array<real, 6> LinearisedFreeSurfaceCondition::hessian_weights() const {
+  return {second(0, 0), 2 * second(0, 1), 2 * second(0, 2),
+          second(1, 1), 2 * second(1, 2), second(2, 2)};
+}
+
+real LinearisedFreeSurfaceCondition::apply(const Vec3& gradient, const Mat3& hessian) const {
+  return (second.array() * hessian.array()).sum() + first.dot(gradient);
+}
+
+LinearisedFreeSurfaceCondition linearise_free_surface_condition(const OldFlowAtPoint& old,
+                                                                 real speed_m_s, real g) {
+  const Vec3& v = old.velocity;
+  const Vec3 a = old.hessian * v;
+  LinearisedFreeSurfaceCondition c;
+  c.second = v * v.transpose();
+  c.first = 2 * a + old.b_s * v + Vec3(0, 0, g);
+  // The stream's part of Phi_new = -U x + phi moves to the right-hand side: its Hessian is
+  // zero and its gradient is (-U, 0, 0).
+  const real stream_term = (2 * a + old.b_s * v).x() * (-speed_m_s);
+  c.rhs = 2 * a.dot(v) + old.b_s * (v.squaredNorm() - old.dynamic_residual) - stream_term;
+  return c;
+}
+
+real combined_condition_value(const Vec3& velocity, const Mat3& hessian, real g) {
+  return velocity.dot(hessian * velocity) + g * velocity.z();
+}
+
+real steady_b_coefficient(real d_combined_dz, const Vec3& velocity, const Mat3& hessian, real g) {
+  const real a_gz = g + (hessian * velocity).z();
+  return -d_combined_dz / a_gz;
+}
+
+}  // namespace seakeep

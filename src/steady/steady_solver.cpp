@@ -1,0 +1,331 @@
+#include "steady/steady_solver.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "bem/dense_lu.hpp"
+#include "geometry/hydrostatics.hpp"
+#include "kernels/assembly.hpp"
+#include "steady/free_surface_condition.hpp"
+
+namespace seakeep {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+real seconds_since(Clock::time_point start) {
+  return std::chrono::duration<real>(Clock::now() - start).count();
+}
+
+/// The hull's waterline in the plane, for the free-surface grid's inner edge.
+std::vector<Vec2> waterline_in_plane(const HullMesh& mesh) {
+  std::vector<Vec2> xy;
+  for (const Vec3& p : mesh.waterline)
+    if (xy.empty() || p.x() > xy.back().x()) xy.emplace_back(p.x(), std::max(p.y(), 0.0));
+  return xy;
+}
+
+Waterline waterline_from_profile(const std::vector<Vec2>& profile) {
+  if (profile.size() < 2) return Waterline{};
+  std::vector<real> x, z;
+  for (const Vec2& p : profile) {
+    x.push_back(p.x());
+    z.push_back(p.y());
+  }
+  return Waterline(std::move(x), std::move(z));
+}
+
+/// The old flow at the free-surface collocation points: uniform flow for the first step,
+/// otherwise the last iterate with B_s from a central difference of the combined
+/// condition along z.
+///
+/// The last iterate is evaluated at the points where it was solved (`solved_at`, on the
+/// previous surface) and carried to the new points by a first-order Taylor step in z.
+/// Evaluated at the new points directly, it would be taken closer to its own raised
+/// sources, where their grid-scale ripple grows like exp(-2 pi (h - dz) / dx); its
+/// Hessian is then noise that grows with refinement and the iteration diverges (seen at
+/// 25 cells per wavelength). The fixed point is the same: there the surface stops moving.
+std::vector<OldFlowAtPoint> old_flow_at(const std::optional<SteadyFlow>& flow,
+                                        const std::vector<Vec3>& solved_at,
+                                        const std::vector<Vec3>& points,
+                                        const std::vector<real>& zeta, real step_m, real U,
+                                        real g, bool consistent) {
+  std::vector<OldFlowAtPoint> old(points.size());
+  if (!flow) {
+    for (auto& o : old) o.velocity = Vec3(-U, 0, 0);
+    return old;
+  }
+  const DerivativeSet gradient_and_hessian{false, true, true, false};
+  std::vector<Influence> here = flow->evaluate(solved_at, gradient_and_hessian);
+  for (size_t i = 0; i < points.size(); ++i)
+    here[i].gradient += here[i].hessian.col(2) * (points[i].z() - solved_at[i].z());
+  std::vector<Influence> above, below;
+  if (consistent) {
+    std::vector<Vec3> up = solved_at, down = solved_at;
+    for (size_t i = 0; i < points.size(); ++i) {
+      up[i].z() += step_m;
+      down[i].z() -= step_m;
+    }
+    above = flow->evaluate(up, gradient_and_hessian);
+    below = flow->evaluate(down, gradient_and_hessian);
+  }
+  for (size_t i = 0; i < points.size(); ++i) {
+    OldFlowAtPoint& o = old[i];
+    o.velocity = here[i].gradient;
+    o.hessian = here[i].hessian;
+    o.dynamic_residual = g * zeta[i] + 0.5 * o.velocity.squaredNorm() - 0.5 * U * U;
+    if (consistent) {
+      const real d_dz = (combined_condition_value(above[i].gradient, above[i].hessian, g) -
+                         combined_condition_value(below[i].gradient, below[i].hessian, g)) /
+                        (2 * step_m);
+      o.b_s = steady_b_coefficient(d_dz, o.velocity, o.hessian, g);
+    }
+  }
+  return old;
+}
+
+/// The system matrix: hull rows d/dn = 0, free-surface rows the linearised condition;
+/// columns the hull panels, then the free-surface sources.
+DenseMatrix assemble_steady_system(const PanelSources& hull, const PointSources& surface,
+                                   const std::vector<Vec3>& hull_points,
+                                   const std::vector<Vec3>& hull_normals,
+                                   const std::vector<Vec3>& surface_points,
+                                   const std::vector<LinearisedFreeSurfaceCondition>& conditions) {
+  const Index nh = hull.size(), nf = surface.size();
+  DenseMatrix a(nh + nf, nh + nf);
+  const std::vector<Index> self = own_source_indices(nh);
+  AssemblyOptions options;
+  options.self_source = self;
+  a.topLeftCorner(nh, nh) = assemble_normal_derivative(hull_points, hull_normals, hull, options);
+  a.topRightCorner(nh, nf) = assemble_normal_derivative(hull_points, hull_normals, surface);
+  const DerivativeSet gradient_and_hessian{false, true, true, false};
+  const long n = long(nf);
+#pragma omp parallel for schedule(dynamic, 8)
+  for (long i = 0; i < n; ++i) {
+    const Vec3& x = surface_points[size_t(i)];
+    const LinearisedFreeSurfaceCondition& c = conditions[size_t(i)];
+    for (Index j = 0; j < nh; ++j) {
+      const Influence f = hull.influence(j, x, gradient_and_hessian, false);
+      a(nh + i, j) = c.apply(f.gradient, f.hessian);
+    }
+    for (Index j = 0; j < nf; ++j) {
+      const Influence f = surface.influence(j, x, gradient_and_hessian, false);
+      a(nh + i, nh + j) = c.apply(f.gradient, f.hessian);
+    }
+  }
+  return a;
+}
+
+struct HullLoads {
+  std::vector<Vec3> velocity;
+  std::vector<real> pressure;
+  Vec3 force = Vec3::Zero();
+  real pitch_moment = 0;
+};
+
+/// Steady pressure p0 = rho (U^2/2 - |grad Phi|^2/2 - g z) at the hull collocation points,
+/// integrated over the wetted panels of both sides (force on the hull = -int p n dS).
+HullLoads hull_loads(const SteadyFlow& flow, const std::vector<Vec3>& points, real U, real rho,
+                     real g) {
+  HullLoads loads;
+  const PanelSources& hull = flow.hull_sources();
+  const std::vector<Index> self = own_source_indices(hull.size());
+  const std::vector<Influence> values = flow.evaluate(points, {false, true, false, false}, self);
+  for (size_t i = 0; i < points.size(); ++i) {
+    const Vec3& v = values[i].gradient;
+    const real p = rho * (0.5 * U * U - 0.5 * v.squaredNorm() - g * points[i].z());
+    loads.velocity.push_back(v);
+    loads.pressure.push_back(p);
+    const FlatPanel& panel = hull.panel(Index(i));
+    const Vec3 f = -p * panel.area * panel.normal;
+    // The mirror half adds the same x and z components and cancels y.
+    loads.force += Vec3(2 * f.x(), 0, 2 * f.z());
+    loads.pitch_moment += 2 * (points[i].z() * f.x() - points[i].x() * f.z());
+  }
+  return loads;
+}
+
+real max_abs(const std::vector<real>& v) {
+  real m = 0;
+  for (const real x : v) m = std::max(m, std::abs(x));
+  return m;
+}
+
+}  // namespace
+
+real kelvin_wavelength(real speed_m_s, real g) { return 2 * pi * speed_m_s * speed_m_s / g; }
+
+real SteadySolution::froude() const {
+  return problem.speed_m_s / std::sqrt(problem.g * problem.length_m);
+}
+
+SteadySolution solve_steady(const SteadyProblem& problem, const SteadyOptions& options,
+                            const SteadyProgress& progress) {
+  if (!(problem.speed_m_s > 0))
+    throw std::invalid_argument(fmt::format("steady flow: the speed must be > 0, got {} m/s",
+                                            problem.speed_m_s));
+  if (!problem.hull) throw std::invalid_argument("steady flow: no hull");
+  const real U = problem.speed_m_s, g = problem.g, rho = problem.rho;
+  const bool nonlinear = options.mode == SteadyMode::nonlinear;
+  const bool free_attitude = nonlinear && options.free_attitude;
+  const int iterations = nonlinear ? std::max(1, options.max_iterations) : 1;
+  const real wavelength = kelvin_wavelength(U, g);
+
+  SteadySolution result;
+  result.problem = problem;
+  result.options = options;
+  const HullMesh at_rest = problem.hull->mesh(problem.static_attitude, Waterline{}, problem.hull_mesh);
+  const std::vector<Vec2> rest_waterline = waterline_in_plane(at_rest);
+  if (rest_waterline.size() < 2)
+    throw std::invalid_argument("steady flow: the hull mesh has no ordered waterline "
+                                "(imported meshes are not supported by the steady solver yet)");
+  FreeSurfaceGrid grid(problem.length_m, rest_waterline.front().x(), rest_waterline.back().x(),
+                       wavelength, options.grid);
+  result.warnings = grid.check(wavelength);
+
+  std::vector<real> zeta(size_t(grid.size()), 0.0);
+  Attitude attitude = problem.static_attitude;
+  std::optional<SteadyFlow> flow;
+  real linear_max = 0;
+  const real z_step = 0.02 * grid.spacing_m();
+  std::vector<Vec2> profile;
+  std::vector<Vec3> previous_points;
+
+  for (int k = 0; k < iterations; ++k) {
+    SteadyIteration step;
+    step.iteration = k + 1;
+    step.attitude = attitude;
+    auto t = Clock::now();
+
+    HullMesh hull_mesh = problem.hull->mesh(
+        attitude, k == 0 ? Waterline{} : waterline_from_profile(profile), problem.hull_mesh);
+    grid.set_inner_edge(waterline_in_plane(hull_mesh));
+    // The first step is the Kelvin condition on z = 0 with uniform flow.
+    const std::vector<Vec3> points = grid.collocation_points(zeta);
+    PanelSources hull(hull_mesh.mesh, ImageSystem::symmetric_in_y());
+    PointSources surface(grid.source_points(zeta), ImageSystem::symmetric_in_y());
+    const std::vector<Vec3> hull_points = hull.collocation_points();
+    const std::vector<Vec3> hull_normals = hull.collocation_normals();
+    const std::vector<OldFlowAtPoint> old = old_flow_at(flow, previous_points, points, zeta, z_step,
+                                                        U, g, options.consistent_linearisation);
+    previous_points = points;
+    std::vector<LinearisedFreeSurfaceCondition> conditions;
+    conditions.reserve(old.size());
+    for (const auto& o : old) conditions.push_back(linearise_free_surface_condition(o, U, g));
+    step.regrid_s = seconds_since(t);
+
+    t = Clock::now();
+    DenseMatrix a = assemble_steady_system(hull, surface, hull_points, hull_normals, points, conditions);
+    DenseVector rhs(a.rows());
+    for (Index i = 0; i < hull.size(); ++i) rhs[i] = U * hull_normals[size_t(i)].x();
+    for (Index i = 0; i < surface.size(); ++i) rhs[hull.size() + i] = conditions[size_t(i)].rhs;
+    step.assembly_s = seconds_since(t);
+
+    t = Clock::now();
+    const DenseLu lu(std::move(a));
+    const DenseVector strengths = lu.solve(rhs);
+    step.factorisation_s = seconds_since(t);
+
+    t = Clock::now();
+    const Index nh = hull.size();
+    SteadyFlow new_flow(U, hull, strengths.head(nh), surface, strengths.tail(surface.size()));
+    // New surface from the dynamic condition on the current one (method.md sec. 3, step 3).
+    // In the consistent form the step is Newton's on the dynamic condition, with
+    // d/dzeta (g zeta + |grad Phi|^2 / 2) = g + a_z = a_g,z of the old flow.
+    const std::vector<Influence> at_surface = new_flow.evaluate(points, {false, true, false, false});
+    std::vector<real> zeta_new(zeta.size());
+    for (size_t i = 0; i < zeta.size(); ++i) {
+      const real residual = g * zeta[i] + 0.5 * at_surface[i].gradient.squaredNorm() - 0.5 * U * U;
+      real slope = g;
+      if (options.consistent_linearisation)
+        slope = std::max(0.5 * g, g + (old[i].hessian * old[i].velocity).z());
+      zeta_new[i] = zeta[i] - residual / slope;
+    }
+    HullLoads loads = hull_loads(new_flow, hull_points, U, rho, g);
+    step.evaluation_s = seconds_since(t);
+
+    real change = 0;
+    for (size_t i = 0; i < zeta.size(); ++i) change = std::max(change, std::abs(zeta_new[i] - zeta[i]));
+    if (k == 0) linear_max = max_abs(zeta_new);
+    step.elevation_change_m = change;
+    step.residual = linear_max > 0 ? change / linear_max : 0;
+    step.wave_resistance_N = -loads.force.x();
+
+    // The floating position the pressure balances (method.md sec. 3, step 4): one Newton
+    // step with the hydrostatic stiffness at the current position.
+    real attitude_change = 0;
+    Attitude next = attitude;
+    if (free_attitude) {
+      const Hydrostatics h = compute_hydrostatics(problem.hull->mesh(attitude, Waterline{}, problem.hull_mesh).mesh);
+      const Vec3 cog = attitude.to_earth(problem.centre_of_gravity_body_m);
+      const Mat6 c = hydrostatic_restoring(h, rho, g, problem.mass_kg, cog);
+      Eigen::Matrix2d jacobian;
+      jacobian << c(2, 2), -c(2, 4), c(4, 2), -c(4, 4);
+      const real weight = problem.mass_kg * g;
+      const Eigen::Vector2d residual(loads.force.z() - weight, loads.pitch_moment + weight * cog.x());
+      const Eigen::Vector2d delta = -options.attitude_relaxation * jacobian.partialPivLu().solve(residual);
+      next.sinkage_m += delta.x();
+      next.trim_rad += delta.y();
+      attitude_change = std::max(std::abs(delta.x()), std::abs(delta.y()) * problem.length_m / 2);
+    }
+    const real attitude_residual = linear_max > 0 ? attitude_change / linear_max : 0;
+
+    result.history.push_back(step);
+    if (progress) progress(step);
+
+    // Keep this step's flow, hull and surface as the result.
+    result.attitude = attitude;
+    result.hull_mesh = std::move(hull_mesh);
+    result.hull_velocity = std::move(loads.velocity);
+    result.hull_pressure_Pa = std::move(loads.pressure);
+    result.pressure_force_N = loads.force;
+    result.pitch_moment_N_m = loads.pitch_moment;
+    result.wave_resistance_N = -loads.force.x();
+
+    const bool finite = std::isfinite(change) && std::isfinite(attitude_change) &&
+                        std::isfinite(loads.force.x());
+    if (!finite || (k > 0 && step.residual > 10)) {
+      result.message = fmt::format("the iteration diverged at step {} (elevation change {:.3g} of "
+                                   "the linear solution's maximum)", k + 1, step.residual);
+      zeta = std::move(zeta_new);
+      flow.emplace(std::move(new_flow));
+      break;
+    }
+    for (size_t i = 0; i < zeta.size(); ++i) zeta[i] += options.relaxation * (zeta_new[i] - zeta[i]);
+    if (!nonlinear) zeta = zeta_new;
+    flow.emplace(std::move(new_flow));
+    profile = grid.profile_at_inner_edge(zeta);
+    attitude = next;
+
+    if (!nonlinear) {
+      result.converged = true;
+      result.message = "linear (Neumann-Kelvin) solution: one Kelvin step on z = 0";
+      break;
+    }
+    if (k > 0 && step.residual < options.tolerance && attitude_residual < options.tolerance) {
+      result.converged = true;
+      result.message = fmt::format("converged in {} steps", k + 1);
+      break;
+    }
+  }
+  if (!result.converged && result.message.empty())
+    result.message = fmt::format("not converged in {} steps (last elevation change {:.3g} of the "
+                                 "linear solution's maximum, tolerance {:.3g})",
+                                 iterations, result.history.back().residual, options.tolerance);
+
+  result.grid = grid;
+  result.elevation_m = zeta;
+  result.elevation_slope = grid.slopes(zeta);
+  result.wave_profile = grid.profile_at_inner_edge(zeta);
+  result.flow = std::move(flow);
+  result.wave_resistance_coefficient =
+      problem.reference_wetted_surface_m2 > 0
+          ? result.wave_resistance_N / (0.5 * rho * U * U * problem.reference_wetted_surface_m2)
+          : 0;
+  return result;
+}
+
+}  // namespace seakeep
