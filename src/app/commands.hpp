@@ -2,6 +2,7 @@
 // The subcommands of the seakeep program. Each returns the process exit code.
 #include <filesystem>
 #include <optional>
+#include <string>
 
 namespace seakeep {
 
@@ -22,8 +23,16 @@ struct DoubleBodyArguments {
   std::optional<std::filesystem::path> output_directory;
 };
 
+struct SteadyArguments {
+  std::filesystem::path case_file;
+  std::optional<std::filesystem::path> output_directory;
+  std::string mode;             ///< "linear" or "nonlinear" overrides steady.mode
+  bool fixed_attitude = false;  ///< hold sinkage and trim at the floating position at rest
+};
+
 int run_double_body(const DoubleBodyArguments& arguments);
 int run_hydrostatics(const HydrostaticsArguments& arguments);
 int run_mesh(const MeshArguments& arguments);
+int run_steady(const SteadyArguments& arguments);
 
 }  // namespace seakeep

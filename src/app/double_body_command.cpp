@@ -20,18 +20,6 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
-// Only the wetted panels: the double body is closed by its mirror image at z = 0.
-PanelMesh wetted_part(const PanelMesh& mesh) {
-  std::vector<PanelVertices> panels;
-  std::vector<PanelRole> roles;
-  for (Index p = 0; p < mesh.panel_count(); ++p)
-    if (mesh.roles()[p] == PanelRole::wetted) {
-      panels.push_back(mesh.panels()[p]);
-      roles.push_back(PanelRole::wetted);
-    }
-  return PanelMesh(mesh.vertices(), std::move(panels), std::move(roles), mesh.symmetry());
-}
-
 }  // namespace
 
 int run_double_body(const DoubleBodyArguments& arguments) {

@@ -36,6 +36,18 @@ int main(int argc, char** argv) {
   double_body_command->add_option("-o,--output", double_body_output,
                                   "output folder (default: the case's outputs.directory)");
 
+  SteadyArguments steady;
+  std::string steady_output;
+  auto* steady_command = app.add_subcommand(
+      "steady", "calm-water flow at speed: wave resistance, sinkage and trim, wave pattern");
+  steady_command->add_option("case", steady.case_file, "case file (YAML)")->required();
+  steady_command->add_option("-o,--output", steady_output,
+                             "output folder (default: the case's outputs.directory)");
+  steady_command->add_option("--mode", steady.mode, "nonlinear (default) or linear (Neumann-Kelvin)")
+      ->check(CLI::IsMember({"linear", "nonlinear"}));
+  steady_command->add_flag("--fixed-attitude", steady.fixed_attitude,
+                           "hold sinkage and trim at the floating position at rest");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -49,6 +61,10 @@ int main(int argc, char** argv) {
     if (*double_body_command) {
       if (!double_body_output.empty()) double_body.output_directory = double_body_output;
       return run_double_body(double_body);
+    }
+    if (*steady_command) {
+      if (!steady_output.empty()) steady.output_directory = steady_output;
+      return run_steady(steady);
     }
     if (*mesh_command) {
       if (!mesh_output.empty()) mesh.output_directory = mesh_output;

@@ -87,4 +87,15 @@ PanelMesh panel_mesh_from_polygons(const std::vector<std::array<Vec3, 4>>& polyg
   return PanelMesh(std::move(vertices), std::move(panels), std::move(roles), symmetry);
 }
 
+PanelMesh wetted_part(const PanelMesh& mesh) {
+  std::vector<PanelVertices> panels;
+  std::vector<PanelRole> roles;
+  for (Index p = 0; p < mesh.panel_count(); ++p)
+    if (mesh.roles()[p] == PanelRole::wetted) {
+      panels.push_back(mesh.panels()[p]);
+      roles.push_back(PanelRole::wetted);
+    }
+  return PanelMesh(mesh.vertices(), std::move(panels), std::move(roles), mesh.symmetry());
+}
+
 }  // namespace seakeep

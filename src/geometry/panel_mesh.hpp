@@ -69,4 +69,7 @@ class PanelMesh {
 PanelMesh panel_mesh_from_polygons(const std::vector<std::array<Vec3, 4>>& polygons,
                                    Symmetry symmetry);
 
+/// The wetted panels only (the flow solvers' hull: the band above the waterline dropped).
+PanelMesh wetted_part(const PanelMesh& mesh);
+
 }  // namespace seakeep

@@ -297,6 +297,36 @@ HullMeshOptions read_numerics(const Value& v) {
   return options;
 }
 
+FreeSurfaceGridOptions read_free_surface(const Value& v) {
+  const Map m = v.map({"points_per_wavelength", "ahead_lengths", "behind_lengths", "side_lengths",
+                       "transverse_growth", "source_height_spacings"});
+  FreeSurfaceGridOptions grid;
+  if (auto x = m.get("points_per_wavelength")) grid.points_per_wavelength = x->in_range(4, 200);
+  if (auto x = m.get("ahead_lengths")) grid.ahead_lengths = x->in_range(0.05, 10);
+  if (auto x = m.get("behind_lengths")) grid.behind_lengths = x->in_range(0.05, 10);
+  if (auto x = m.get("side_lengths")) grid.side_lengths = x->in_range(0.05, 10);
+  if (auto x = m.get("transverse_growth")) grid.transverse_growth = x->in_range(1, 2);
+  if (auto x = m.get("source_height_spacings")) grid.source_height_spacings = x->in_range(0.25, 5);
+  return grid;
+}
+
+SteadyOptions read_steady(const Value& v) {
+  const Map m = v.map({"mode", "attitude", "linearisation", "max_iterations", "tolerance",
+                       "relaxation", "attitude_relaxation", "free_surface"});
+  SteadyOptions steady;
+  if (auto x = m.get("mode"))
+    steady.mode = x->choice({"nonlinear", "linear"}) == 0 ? SteadyMode::nonlinear : SteadyMode::linear;
+  if (auto x = m.get("attitude")) steady.free_attitude = x->choice({"free", "fixed"}) == 0;
+  if (auto x = m.get("linearisation"))
+    steady.consistent_linearisation = x->choice({"consistent", "quasi_newton"}) == 0;
+  if (auto x = m.get("max_iterations")) steady.max_iterations = x->integer(1);
+  if (auto x = m.get("tolerance")) steady.tolerance = x->in_range(1e-8, 0.5);
+  if (auto x = m.get("relaxation")) steady.relaxation = x->in_range(0.05, 1);
+  if (auto x = m.get("attitude_relaxation")) steady.attitude_relaxation = x->in_range(0.05, 1);
+  if (auto x = m.get("free_surface")) steady.grid = read_free_surface(*x);
+  return steady;
+}
+
 OutputsSpec read_outputs(const Value* v, const fs::path& case_dir) {
   OutputsSpec outputs;
   outputs.directory = "results";
@@ -339,7 +369,7 @@ CaseFile read_case_file(const std::filesystem::path& path) {
   const std::string text = read_whole_file(path);
   const Value root = Value::parse_document(text, path.string());
   const Map top = root.map({"name", "hull", "environment", "loading", "speed", "waves",
-                            "numerics", "outputs"});
+                            "numerics", "steady", "outputs"});
   const fs::path case_dir = path.parent_path();
 
   CaseFile cf;
@@ -351,6 +381,7 @@ CaseFile read_case_file(const std::filesystem::path& path) {
   if (auto speed = top.get("speed")) cf.speed = read_speed(*speed);
   if (auto waves = top.get("waves")) cf.waves = read_waves(*waves);
   if (auto numerics = top.get("numerics")) cf.hull_mesh = read_numerics(*numerics);
+  if (auto steady = top.get("steady")) cf.steady = read_steady(*steady);
   const auto outputs = top.get("outputs");
   cf.outputs = read_outputs(outputs ? &*outputs : nullptr, case_dir);
   return cf;

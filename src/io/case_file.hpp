@@ -9,6 +9,7 @@
 #include "core/errors.hpp"
 #include "core/types.hpp"
 #include "geometry/hull.hpp"
+#include "steady/steady_solver.hpp"
 
 namespace seakeep {
 
@@ -96,6 +97,7 @@ struct CaseFile {
   SpeedSpec speed;
   std::optional<WavesSpec> waves;
   HullMeshOptions hull_mesh;
+  SteadyOptions steady;  ///< the `steady` section, defaults where it is silent
   OutputsSpec outputs;
 
   real speed_m_s() const;  ///< from Fn or m/s, whichever was given (0 if none)

@@ -203,6 +203,7 @@ SteadySolution solve_steady(const SteadyProblem& problem, const SteadyOptions& o
     HullMesh hull_mesh = problem.hull->mesh(
         attitude, k == 0 ? Waterline{} : waterline_from_profile(profile), problem.hull_mesh);
     grid.set_inner_edge(waterline_in_plane(hull_mesh));
+    hull_mesh.mesh = wetted_part(hull_mesh.mesh);
     // The first step is the Kelvin condition on z = 0 with uniform flow.
     const std::vector<Vec3> points = grid.collocation_points(zeta);
     PanelSources hull(hull_mesh.mesh, ImageSystem::symmetric_in_y());

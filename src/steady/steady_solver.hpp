@@ -65,7 +65,7 @@ struct SteadySolution {
   SteadyProblem problem;
   SteadyOptions options;
   Attitude attitude;                ///< of the final flow
-  HullMesh hull_mesh;               ///< wetted to the final wave profile
+  HullMesh hull_mesh;               ///< wetted panels only, to the final wave profile
   FreeSurfaceGrid grid;
   std::vector<real> elevation_m;    ///< zeta0 per free-surface cell
   std::vector<Vec2> elevation_slope;  ///< (d zeta/dx, d zeta/dy) per cell
