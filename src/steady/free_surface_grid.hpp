@@ -16,7 +16,11 @@ struct FreeSurfaceGridOptions {
   real ahead_lengths = 0.5;         ///< upstream edge, ahead of the bow
   real behind_lengths = 1.0;        ///< downstream edge, behind the stern
   real side_lengths = 1.0;          ///< outer edge, from the centreline
-  real transverse_growth = 1.08;    ///< width ratio of successive cells outward
+  /// Width ratio of successive cells outward, from square cells (dx wide) at the hull.
+  /// Cells narrower than dx are not offered: sources closer together than their height
+  /// above the surface leave a sawtooth mode the collocation points barely see
+  /// (~exp(-pi h / w)), and the system becomes nearly singular.
+  real transverse_growth = 1.08;
   real source_height_spacings = 1.5;  ///< sources this many local spacings above the surface
 };
 
