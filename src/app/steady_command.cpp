@@ -26,14 +26,13 @@ SteadyOptions options_from(const CaseFile& spec, const SteadyArguments& argument
   return options;
 }
 
-void print_step(const SteadyIteration& it, const Attitude& at_rest, real length_m) {
+void print_step(const SteadyIteration& it, const Attitude& at_rest) {
   fmt::print(stderr,
              "seakeep: step {:2d}  residual {:.3e}  sinkage {:+.4f} m  trim {:+.4f} deg  "
              "R_w {:.4e} N  {:.2f} s (regrid {:.2f}, assembly {:.2f}, LU {:.2f}, evaluation {:.2f})\n",
              it.iteration, it.residual, it.attitude.sinkage_m - at_rest.sinkage_m,
              (it.attitude.trim_rad - at_rest.trim_rad) * 180 / pi, it.wave_resistance_N,
              it.total_s(), it.regrid_s, it.assembly_s, it.factorisation_s, it.evaluation_s);
-  (void)length_m;
 }
 
 }  // namespace
@@ -41,10 +40,12 @@ void print_step(const SteadyIteration& it, const Attitude& at_rest, real length_
 int run_steady(const SteadyArguments& arguments) {
   const CaseFile spec = read_case_file(arguments.case_file);
   const real speed = spec.speed_m_s();
-  if (!(speed > 0))
-    throw InputError({spec.path.string(), 0, 0, "speed"},
-                     fmt::format("the steady flow needs a forward speed: speed.froude or speed.m_s "
-                                 "must be > 0 (got {})", speed));
+  if (!(speed > 0)) {
+    SourceLocation where = spec.speed.where;
+    if (where.file.empty()) where = {spec.path.string(), 0, 0, "speed"};
+    throw InputError(where, fmt::format("the steady flow needs a forward speed: speed.froude or "
+                                        "speed.m_s must be > 0 (got {})", speed));
+  }
   const CaseModel model = build_case_model(spec);
   const SteadyOptions options = options_from(spec, arguments);
 
@@ -68,10 +69,11 @@ int run_steady(const SteadyArguments& arguments) {
              options.mode == SteadyMode::nonlinear && options.free_attitude ? "free sinkage and trim"
                                                                             : "fixed attitude",
              speed / std::sqrt(model.g() * model.length_m()), speed, kelvin_wavelength(speed, model.g()));
+  for (const std::string& w : check_steady_problem(problem, options))
+    fmt::print(stderr, "seakeep: warning: {}\n", w);
   const SteadySolution s = solve_steady(problem, options, [&](const SteadyIteration& it) {
-    print_step(it, rest.attitude, model.length_m());
+    print_step(it, rest.attitude);
   });
-  for (const std::string& w : s.warnings) fmt::print(stderr, "seakeep: warning: {}\n", w);
   fmt::print(stderr, "seakeep: {} ({} hull panels and {} free-surface cells on the half)\n", s.message,
              s.hull_mesh.mesh.panel_count(), s.grid.size());
 

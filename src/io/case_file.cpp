@@ -224,6 +224,7 @@ SpeedSpec read_speed(const Value& v) {
   const Map m = v.map({"froude", "m_s"});
   SpeedSpec speed;
   const auto [key, value] = *m.one_of({"froude", "m_s"}, true);
+  speed.where = value.where();
   if (key == "froude") {
     speed.froude = value.non_negative();
   } else {

@@ -70,6 +70,7 @@ struct LoadingSpec {
 struct SpeedSpec {
   std::optional<real> froude;        ///< U / sqrt(g Lpp)
   std::optional<real> speed_m_s;
+  SourceLocation where;              ///< of the value given, for errors found later
 };
 
 /// Wave frequencies as the user gave them; io turns them into omega [rad/s].

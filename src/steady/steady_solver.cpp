@@ -158,16 +158,39 @@ real max_abs(const std::vector<real>& v) {
 
 real kelvin_wavelength(real speed_m_s, real g) { return 2 * pi * speed_m_s * speed_m_s / g; }
 
+namespace {
+
+FreeSurfaceGrid grid_for(const SteadyProblem& problem, const SteadyOptions& options) {
+  const HullMesh at_rest = problem.hull->mesh(problem.static_attitude, Waterline{}, problem.hull_mesh);
+  const std::vector<Vec2> waterline = waterline_in_plane(at_rest);
+  if (waterline.size() < 2)
+    throw std::invalid_argument("steady flow: the hull mesh has no ordered waterline "
+                                "(imported meshes are not supported by the steady solver yet)");
+  return FreeSurfaceGrid(problem.length_m, waterline.front().x(), waterline.back().x(),
+                         kelvin_wavelength(problem.speed_m_s, problem.g), options.grid);
+}
+
+void check_arguments(const SteadyProblem& problem) {
+  if (!(problem.speed_m_s > 0))
+    throw std::invalid_argument(fmt::format("steady flow: the speed must be > 0, got {} m/s",
+                                            problem.speed_m_s));
+  if (!problem.hull) throw std::invalid_argument("steady flow: no hull");
+}
+
+}  // namespace
+
+std::vector<std::string> check_steady_problem(const SteadyProblem& problem, const SteadyOptions& options) {
+  check_arguments(problem);
+  return grid_for(problem, options).check(kelvin_wavelength(problem.speed_m_s, problem.g));
+}
+
 real SteadySolution::froude() const {
   return problem.speed_m_s / std::sqrt(problem.g * problem.length_m);
 }
 
 SteadySolution solve_steady(const SteadyProblem& problem, const SteadyOptions& options,
                             const SteadyProgress& progress) {
-  if (!(problem.speed_m_s > 0))
-    throw std::invalid_argument(fmt::format("steady flow: the speed must be > 0, got {} m/s",
-                                            problem.speed_m_s));
-  if (!problem.hull) throw std::invalid_argument("steady flow: no hull");
+  check_arguments(problem);
   const real U = problem.speed_m_s, g = problem.g, rho = problem.rho;
   const bool nonlinear = options.mode == SteadyMode::nonlinear;
   const bool free_attitude = nonlinear && options.free_attitude;
@@ -177,13 +200,7 @@ SteadySolution solve_steady(const SteadyProblem& problem, const SteadyOptions& o
   SteadySolution result;
   result.problem = problem;
   result.options = options;
-  const HullMesh at_rest = problem.hull->mesh(problem.static_attitude, Waterline{}, problem.hull_mesh);
-  const std::vector<Vec2> rest_waterline = waterline_in_plane(at_rest);
-  if (rest_waterline.size() < 2)
-    throw std::invalid_argument("steady flow: the hull mesh has no ordered waterline "
-                                "(imported meshes are not supported by the steady solver yet)");
-  FreeSurfaceGrid grid(problem.length_m, rest_waterline.front().x(), rest_waterline.back().x(),
-                       wavelength, options.grid);
+  FreeSurfaceGrid grid = grid_for(problem, options);
   result.warnings = grid.check(wavelength);
 
   std::vector<real> zeta(size_t(grid.size()), 0.0);

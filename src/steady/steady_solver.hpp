@@ -94,6 +94,11 @@ using SteadyProgress = std::function<void(const SteadyIteration&)>;
 SteadySolution solve_steady(const SteadyProblem& problem, const SteadyOptions& options,
                             const SteadyProgress& progress = {});
 
+/// The pre-solve check: the free-surface grid the solver would build, against the Kelvin
+/// wavelength (too few cells per wavelength, the discrete wavenumber off by more than
+/// 1 %). Findings are warnings; solve_steady repeats them in its result.
+std::vector<std::string> check_steady_problem(const SteadyProblem& problem, const SteadyOptions& options);
+
 /// 2 pi U^2 / g.
 real kelvin_wavelength(real speed_m_s, real g);
 

@@ -1,0 +1,67 @@
+// The thin-ship limit: for a very thin Wigley hull (L/B = 40, B/T = 1.6) the linear
+// (Neumann-Kelvin) solution's wave resistance must approach Michell's integral, computed
+// here by an independent quadrature (support/michell_integral.hpp).
+//
+// The thin-ship resistance is carried to 25-40 % by divergent waves with k up to
+// ~25 k0 (michell_integral.hpp's integrand), so the free surface needs ~100 cells per
+// Kelvin wavelength; the observed convergence is first order in the spacing
+// (docs/validation.md: 30/60/90/130 cells per wavelength). A compact domain keeps the
+// fine grids affordable. Fn 0.30 needs yet finer grids than a unit test can afford: it
+// is in the validation sweep (scripts/validate-steady.sh) only.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+
+#include "geometry/hydrostatics.hpp"
+#include "geometry/wigley_hull.hpp"
+#include "steady/steady_solver.hpp"
+#include "support/michell_integral.hpp"
+
+namespace seakeep {
+namespace {
+
+struct ThinShipCase {
+  real froude;
+  real points_per_wavelength;
+};
+
+class ThinShip : public ::testing::TestWithParam<ThinShipCase> {};
+
+TEST_P(ThinShip, WaveResistanceApproachesMichellsIntegral) {
+  const auto [froude, ppw] = GetParam();
+  constexpr real length = 1.0, beam = length / 40, draft = beam / 1.6, g = 9.81;
+  const WigleyHull hull = WigleyHull::classic(length, beam, draft, 0.5 * draft);
+  SteadyProblem p;
+  p.hull = &hull;
+  p.hull_mesh.length_panels = 40;
+  p.hull_mesh.girth_panels = 8;
+  p.length_m = length;
+  p.speed_m_s = froude * std::sqrt(g * length);
+  p.rho = 1000;
+  p.g = g;
+  const Hydrostatics h = compute_hydrostatics(hull.mesh({}, Waterline{}, p.hull_mesh).mesh);
+  p.mass_kg = p.rho * h.volume_m3;
+  p.reference_wetted_surface_m2 = h.wetted_surface_m2;
+
+  SteadyOptions options;
+  options.mode = SteadyMode::linear;
+  options.grid.points_per_wavelength = ppw;
+  options.grid.transverse_growth = 1.1;
+  options.grid.side_lengths = 0.4;
+  options.grid.behind_lengths = 0.5;
+  options.grid.ahead_lengths = 0.3;
+  const SteadySolution s = solve_steady(p, options);
+
+  const real michell = testing::michell_wave_resistance_coefficient(froude, beam / length, draft / length);
+  std::cout << "thin Wigley Fn " << froude << ", " << ppw << " cells per wavelength (" << s.grid.size()
+            << " cells): Cw " << s.wave_resistance_coefficient << ", Michell " << michell << ", ratio "
+            << s.wave_resistance_coefficient / michell << '\n';
+  EXPECT_NEAR(s.wave_resistance_coefficient / michell, 1.0, 0.15);
+}
+
+INSTANTIATE_TEST_SUITE_P(FroudeNumbers, ThinShip,
+                         ::testing::Values(ThinShipCase{0.35, 90}, ThinShipCase{0.40, 130}));
+
+}  // namespace
+}  // namespace seakeep

@@ -1,0 +1,849 @@
+// Steady-flow validation (method.md sec. 3 and 7): the calm-water solver against Michell's
+// thin-ship integral, the IHI wave profile on the Wigley hull, its own grid convergence, and
+// the S-175 at about the resolution of Bertram & Thiart (1998).
+//
+// Usage: steady_validation OUTPUT_FOLDER [--quick]
+// Writes into OUTPUT_FOLDER: thin_ship.csv, wigley_cw.csv, wigley_profile_fn025.csv,
+// wigley_profile_summary.csv, grid_convergence.csv, s175_paper.csv, s175_paper_history.csv
+// and run_times.csv. --quick runs coarser grids and fewer cases, to try the program out;
+// its numbers are not validation results.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "geometry/equilibrium.hpp"
+#include "geometry/hydrostatics.hpp"
+#include "geometry/wigley_hull.hpp"
+#include "io/case_file.hpp"
+#include "io/hull_loader.hpp"
+#include "steady/steady_solver.hpp"
+#include "support/michell_integral.hpp"
+
+namespace {
+
+using namespace seakeep;
+namespace fs = std::filesystem;
+using Row = std::vector<std::string>;
+
+constexpr real nan_value = std::numeric_limits<real>::quiet_NaN();
+
+const fs::path source_dir = SEAKEEP_SOURCE_DIR;
+const fs::path michell_table_file =
+    source_dir / "validation/reference/wigley/michell_thin_ship_cw_numerical.csv";
+const fs::path ihi_profile_file =
+    source_dir / "validation/reference/wigley/ittc1984_IHI_wave_profile_fn025.csv";
+const fs::path s175_case_file = source_dir / "examples/s175.yaml";
+
+// Bertram & Thiart (1998) on the S-175 at Fn 0.275, as quoted in method.md sec. 3: "converged
+// in three steps; sinkage 0.0025 Lpp, trim 0.00045 aft (no unit given, presumably radians)".
+// Aft = stern down, so -0.00045 in our bow-down-positive convention. Resolution from method.md
+// sec. 7: hull 631 panels, free surface 1430 (steady) on one half.
+constexpr real paper_sinkage_over_lpp = 0.0025;
+constexpr real paper_trim_rad_bow_down = -0.00045;
+constexpr int paper_iterations = 3;
+constexpr int paper_hull_panels = 631;
+constexpr int paper_free_surface_panels = 1430;
+
+// ---------------------------------------------------------------------------------------
+// Small utilities: timing, CSV in and out, interpolation.
+
+class Stopwatch {
+ public:
+  real seconds() const {
+    return std::chrono::duration<real>(std::chrono::steady_clock::now() - start_).count();
+  }
+
+ private:
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+std::string num(real v, int digits = 6) {
+  return std::isfinite(v) ? fmt::format("{:.{}g}", v, digits) : std::string();
+}
+
+std::string quoted_if_needed(const std::string& cell) {
+  if (cell.find_first_of(",\"") == std::string::npos) return cell;
+  std::string out = "\"";
+  for (const char c : cell) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+/// A CSV file with a `#` comment header: what, units, sources.
+void write_csv(const fs::path& file, const std::vector<std::string>& comments, const Row& columns,
+               const std::vector<Row>& rows) {
+  std::ofstream out(file);
+  if (!out) throw std::runtime_error("cannot write " + file.string());
+  for (const std::string& c : comments) out << "# " << c << '\n';
+  auto line = [&](const Row& cells) {
+    for (size_t i = 0; i < cells.size(); ++i) out << (i ? "," : "") << quoted_if_needed(cells[i]);
+    out << '\n';
+  };
+  line(columns);
+  for (const Row& r : rows) line(r);
+  if (!out) throw std::runtime_error("error writing " + file.string());
+  std::cout << "  wrote " << file.string() << '\n';
+}
+
+/// A numeric CSV table as the reference files have it: `#` comments, one header line, empty
+/// fields read as NaN.
+struct Table {
+  std::vector<std::string> columns;
+  std::vector<std::vector<real>> rows;
+
+  size_t column(const std::string& name) const {
+    const auto it = std::find(columns.begin(), columns.end(), name);
+    if (it == columns.end()) throw std::runtime_error("reference table has no column " + name);
+    return size_t(it - columns.begin());
+  }
+};
+
+std::vector<std::string> split_commas(const std::string& line) {
+  std::vector<std::string> fields;
+  std::stringstream s(line);
+  std::string field;
+  while (std::getline(s, field, ',')) fields.push_back(field);
+  if (!line.empty() && line.back() == ',') fields.emplace_back();
+  return fields;
+}
+
+Table read_table(const fs::path& file) {
+  std::ifstream in(file);
+  if (!in) throw std::runtime_error("cannot read " + file.string());
+  Table t;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty() || line.front() == '#') continue;
+    const std::vector<std::string> fields = split_commas(line);
+    if (t.columns.empty()) {
+      t.columns = fields;
+      continue;
+    }
+    std::vector<real> values(t.columns.size(), nan_value);
+    for (size_t i = 0; i < fields.size() && i < values.size(); ++i)
+      if (!fields[i].empty()) values[i] = std::stod(fields[i]);
+    t.rows.push_back(values);
+  }
+  if (t.columns.empty() || t.rows.empty()) throw std::runtime_error("no data in " + file.string());
+  return t;
+}
+
+/// Linear interpolation in a table sorted by x, extrapolated linearly from the end pairs.
+real interpolate(const std::vector<Vec2>& xy, real x) {
+  if (xy.size() < 2) return nan_value;
+  size_t i = 1;
+  while (i + 1 < xy.size() && xy[i].x() < x) ++i;
+  const Vec2 &a = xy[i - 1], &b = xy[i];
+  return a.y() + (b.y() - a.y()) * (x - a.x()) / (b.x() - a.x());
+}
+
+// ---------------------------------------------------------------------------------------
+// The steady runs: one solve with progress lines and its wall time.
+
+struct Run {
+  SteadySolution s;
+  real seconds = 0;
+};
+
+const char* mode_name(SteadyMode mode) { return mode == SteadyMode::linear ? "linear" : "nonlinear"; }
+
+Run solve(const SteadyProblem& problem, const SteadyOptions& options, const std::string& label) {
+  std::cout << label << " ..." << std::endl;
+  const Stopwatch clock;
+  Run run;
+  run.s = solve_steady(problem, options, [&](const SteadyIteration& it) {
+    fmt::print("    step {:2d}  residual {:.3e}  sinkage {:+.3e} m  trim {:+.3e} rad  R_w {:.4e} N  "
+               "{:.1f} s\n",
+               it.iteration, it.residual, it.attitude.sinkage_m - problem.static_attitude.sinkage_m,
+               it.attitude.trim_rad - problem.static_attitude.trim_rad, it.wave_resistance_N,
+               it.total_s());
+    std::cout.flush();
+  });
+  run.seconds = clock.seconds();
+  for (const std::string& w : run.s.warnings) std::cout << "    warning: " << w << '\n';
+  fmt::print("    {}: Cw {:.5e}, {} hull panels, {} free-surface cells, {:.1f} s\n", run.s.message,
+             run.s.wave_resistance_coefficient, run.s.hull_mesh.mesh.panel_count(), run.s.grid.size(),
+             run.seconds);
+  std::cout.flush();
+  return run;
+}
+
+// ---------------------------------------------------------------------------------------
+// Problems: the classic Wigley hull and the S-175 of the example case.
+
+constexpr real wigley_length_m = 1.0;
+constexpr real wigley_rho = 1000, wigley_g = 9.81;
+
+struct WigleyCase {
+  std::unique_ptr<WigleyHull> hull;
+  SteadyProblem problem;
+  real beam_over_length = 0, draft_over_length = 0;
+};
+
+/// Classic Wigley hull, L = 1 m, floating freely at its design draft (mass = rho * panel
+/// volume, CG over the centre of buoyancy). The Cw reference area is the exact wetted
+/// surface (the Michell header's own quadrature), the one Michell's Cw uses, so that
+/// Cw / Cw_Michell is the ratio of the resistances themselves.
+WigleyCase classic_wigley(real length_over_beam, real beam_over_draft, real froude, int length_panels,
+                          int girth_panels) {
+  WigleyCase c;
+  c.beam_over_length = 1 / length_over_beam;
+  c.draft_over_length = c.beam_over_length / beam_over_draft;
+  const real L = wigley_length_m;
+  c.hull = std::make_unique<WigleyHull>(
+      WigleyHull::classic(L, c.beam_over_length * L, c.draft_over_length * L, 0.05 * L));
+  SteadyProblem& p = c.problem;
+  p.hull = c.hull.get();
+  p.hull_mesh.length_panels = length_panels;
+  p.hull_mesh.girth_panels = girth_panels;
+  p.length_m = L;
+  p.speed_m_s = froude * std::sqrt(wigley_g * L);
+  p.rho = wigley_rho;
+  p.g = wigley_g;
+  const Hydrostatics h = compute_hydrostatics(c.hull->mesh({}, Waterline{}, p.hull_mesh).mesh);
+  p.mass_kg = p.rho * h.volume_m3;
+  p.centre_of_gravity_body_m = Vec3(h.centre_of_buoyancy_m.x(), 0, 0);
+  p.reference_wetted_surface_m2 =
+      testing::wigley_wetted_surface(c.beam_over_length, c.draft_over_length) * L * L;
+  return c;
+}
+
+real michell_cw(const WigleyCase& c, real froude) {
+  return testing::michell_wave_resistance_coefficient(froude, c.beam_over_length, c.draft_over_length);
+}
+
+struct S175Case {
+  CaseFile spec;
+  std::unique_ptr<Hull> hull;
+};
+
+S175Case load_s175() {
+  S175Case c;
+  c.spec = read_case_file(s175_case_file);
+  c.hull = load_hull(c.spec.hull);
+  return c;
+}
+
+/// The mass the case file means, as src/app/case_model.cpp computes it: for
+/// displacement_at_reference_draft, rho times the volume of the hull meshed even keel to z = 0
+/// with the mesh options in use (so the hull at rest floats at its reference draft).
+real case_mass_kg(const CaseFile& spec, const Hull& hull, const HullMeshOptions& mesh) {
+  const real rho = spec.environment.water_density_kg_m3;
+  switch (spec.loading.mass_source) {
+    case MassSource::mass_kg: return spec.loading.mass_value;
+    case MassSource::displaced_volume_m3: return rho * spec.loading.mass_value;
+    case MassSource::displacement_at_reference_draft:
+      return rho * compute_hydrostatics(hull.mesh(Attitude{}, Waterline{}, mesh).mesh).volume_m3;
+  }
+  throw std::logic_error("unknown mass source");
+}
+
+/// The S-175 steady problem with `length_panels` x `girth_panels` hull panels (the case's
+/// clustering), starting from the static floating position the same mesh gives; the Cw
+/// reference area is that position's wetted surface.
+SteadyProblem s175_problem(const S175Case& c, int length_panels, int girth_panels) {
+  const CaseFile& spec = c.spec;
+  SteadyProblem p;
+  p.hull = c.hull.get();
+  p.hull_mesh = spec.hull_mesh;
+  p.hull_mesh.length_panels = length_panels;
+  p.hull_mesh.girth_panels = girth_panels;
+  p.length_m = spec.hull.length_m;
+  p.speed_m_s = spec.speed_m_s();
+  p.rho = spec.environment.water_density_kg_m3;
+  p.g = spec.environment.gravity_m_s2;
+  p.mass_kg = case_mass_kg(spec, *c.hull, p.hull_mesh);
+  p.centre_of_gravity_body_m = spec.loading.centre_of_gravity_m;
+  const Equilibrium rest =
+      find_equilibrium(*c.hull, p.hull_mesh, p.rho, p.g, p.mass_kg, p.centre_of_gravity_body_m);
+  if (!rest.converged) throw std::runtime_error("S-175: the floating position at rest was not found");
+  p.static_attitude = rest.attitude;
+  p.reference_wetted_surface_m2 = rest.hydrostatics.wetted_surface_m2;
+  return p;
+}
+
+/// Free-surface cells the solver will make for this problem at `points_per_wavelength`
+/// (the grid depends only on the waterline ends at rest, the wavelength and the options).
+Index free_surface_cells(const SteadyProblem& p, FreeSurfaceGridOptions grid, real points_per_wavelength) {
+  const HullMesh rest = p.hull->mesh(p.static_attitude, Waterline{}, p.hull_mesh);
+  real x_min = rest.waterline.front().x(), x_max = x_min;
+  for (const Vec3& w : rest.waterline) {
+    x_min = std::min(x_min, w.x());
+    x_max = std::max(x_max, w.x());
+  }
+  grid.points_per_wavelength = points_per_wavelength;
+  return FreeSurfaceGrid(p.length_m, x_min, x_max, kelvin_wavelength(p.speed_m_s, p.g), grid).size();
+}
+
+// ---------------------------------------------------------------------------------------
+// What to run: the full validation or the quick try-out.
+
+struct ThinShipSweep {
+  real froude;
+  std::vector<real> points_per_wavelength;
+};
+
+struct GridLevel {
+  real points_per_wavelength;
+  int length_panels, girth_panels;
+};
+
+struct Plan {
+  bool quick = false;
+  std::vector<ThinShipSweep> thin_ship;
+  size_t wigley_cw_row_stride = 1;  ///< every n-th row of the Michell table
+  std::vector<real> wigley_cw_points_per_wavelength;
+  real profile_points_per_wavelength = 25;
+  std::vector<GridLevel> wigley_levels, s175_levels;
+  GridLevel s175_paper{0, 35, 18};  ///< points per wavelength chosen to match the paper's cells
+};
+
+Plan full_plan() {
+  Plan p;
+  p.thin_ship = {{0.30, {30, 60, 90}}, {0.35, {30, 60, 90, 130}}, {0.40, {30, 60, 90, 130}}};
+  p.wigley_cw_points_per_wavelength = {15, 25};
+  p.profile_points_per_wavelength = 25;
+  p.wigley_levels = {{12, 28, 6}, {17, 40, 8}, {24, 56, 11}};
+  p.s175_levels = {{10, 40, 14}, {14, 60, 20}, {20, 84, 28}};
+  return p;
+}
+
+Plan quick_plan() {
+  Plan p;
+  p.quick = true;
+  p.thin_ship = {{0.35, {20, 30}}, {0.40, {20, 30}}};
+  p.wigley_cw_row_stride = 3;
+  p.wigley_cw_points_per_wavelength = {12};
+  p.profile_points_per_wavelength = 15;
+  p.wigley_levels = {{8, 20, 5}, {10, 28, 6}, {12, 34, 7}};
+  p.s175_levels = {{8, 30, 10}, {10, 36, 12}, {12, 40, 14}};
+  return p;
+}
+
+std::string quick_note(const Plan& plan) {
+  return plan.quick ? "QUICK RUN (--quick): coarse grids and few cases, NOT validation results"
+                    : "full run";
+}
+
+// ---------------------------------------------------------------------------------------
+// 1. Thin ship: the linear solver against Michell's integral on a very thin Wigley hull.
+
+/// Zero-spacing limit of two results at spacings h ~ 1/ppw, assuming the error is first
+/// order in the spacing: Cw(h) = Cw0 + c h.
+real richardson_first_order(real ppw_coarse, real cw_coarse, real ppw_fine, real cw_fine) {
+  const real hc = 1 / ppw_coarse, hf = 1 / ppw_fine;
+  return (hc * cw_fine - hf * cw_coarse) / (hc - hf);
+}
+
+std::vector<std::string> run_thin_ship(const Plan& plan, const fs::path& folder) {
+  std::vector<Row> rows;
+  std::vector<std::string> summary;
+  for (const ThinShipSweep& sweep : plan.thin_ship) {
+    WigleyCase c = classic_wigley(40, 1.6, sweep.froude, 40, 8);
+    const real reference = michell_cw(c, sweep.froude);
+    std::vector<real> cws;
+    for (const real ppw : sweep.points_per_wavelength) {
+      SteadyOptions options;
+      options.mode = SteadyMode::linear;
+      options.grid.points_per_wavelength = ppw;
+      // A compact domain, so the fine grids the divergent waves need stay affordable.
+      options.grid.transverse_growth = 1.1;
+      options.grid.side_lengths = 0.4;
+      options.grid.behind_lengths = 0.5;
+      options.grid.ahead_lengths = 0.3;
+      const Run r = solve(c.problem, options, fmt::format("thin ship Fn {:.2f}, {} points per wavelength",
+                                                          sweep.froude, ppw));
+      const real cw = r.s.wave_resistance_coefficient;
+      cws.push_back(cw);
+      rows.push_back({num(sweep.froude, 4), "computed", num(ppw, 4), std::to_string(r.s.grid.size()),
+                      std::to_string(r.s.hull_mesh.mesh.panel_count()), num(cw), num(reference),
+                      num(cw / reference - 1, 4), num(r.seconds, 4)});
+      summary.push_back(fmt::format("thin ship Fn {:.2f} ppw {:>3}: Cw {:.4e}, Michell {:.4e}, {:+.1f} %",
+                                    sweep.froude, ppw, cw, reference, 100 * (cw / reference - 1)));
+    }
+    const size_t n = cws.size();
+    if (n >= 2) {
+      const real coarse = sweep.points_per_wavelength[n - 2], fine = sweep.points_per_wavelength[n - 1];
+      const real extrapolated = richardson_first_order(coarse, cws[n - 2], fine, cws[n - 1]);
+      rows.push_back({num(sweep.froude, 4),
+                      fmt::format("richardson_extrapolation_first_order_from_{}_and_{}", coarse, fine),
+                      "inf", "", "", num(extrapolated), num(reference), num(extrapolated / reference - 1, 4),
+                      ""});
+      summary.push_back(fmt::format("thin ship Fn {:.2f} extrapolated ({}, {}): Cw {:.4e}, {:+.1f} %",
+                                    sweep.froude, coarse, fine, extrapolated,
+                                    100 * (extrapolated / reference - 1)));
+    }
+  }
+  write_csv(folder / "thin_ship.csv",
+            {"Seakeep steady validation: thin-ship limit, " + quick_note(plan),
+             "Hull: classic Wigley y = (B/2)(1-(2x/L)^2)(1-(z/T)^2), L = 1 m, L/B = 40, B/T = 1.6, 40 x 8 "
+             "panels on the half hull, fixed at its design draft (linear mode: one Kelvin step on z = 0)",
+             "Free-surface grid: transverse_growth 1.1, side 0.4 L, behind 0.5 L, ahead 0.3 L; "
+             "points_per_wavelength = cells per Kelvin wavelength 2 pi U^2/g along x",
+             "Cw = R_w / (rho/2 U^2 S), S the exact wetted surface of both sides to z = 0 (Gauss quadrature "
+             "of tests/support/michell_integral.hpp, the same S as Michell's Cw), dimensionless",
+             "Cw_michell: Michell's thin-ship integral by the independent quadrature of "
+             "tests/support/michell_integral.hpp (Wehausen 1973; Tuck 1989)",
+             "relative_difference = Cw / Cw_michell - 1; seconds = wall time of the solve",
+             "kind = computed: a solve; kind = richardson_extrapolation_first_order_from_A_and_B: NOT a solve, "
+             "the zero-spacing limit from the two finest grids A and B assuming the error is FIRST ORDER in "
+             "the spacing, Cw0 = (h_A Cw_B - h_B Cw_A)/(h_A - h_B), h = 1/points_per_wavelength"},
+            {"froude", "kind", "points_per_wavelength", "free_surface_cells", "hull_panels", "Cw",
+             "Cw_michell", "relative_difference", "seconds"},
+            rows);
+  return summary;
+}
+
+// ---------------------------------------------------------------------------------------
+// 2. Wigley Cw against Fn: linear and nonlinear, two grids, against the Michell table.
+
+std::vector<std::string> run_wigley_cw(const Plan& plan, const fs::path& folder) {
+  const Table table = read_table(michell_table_file);
+  const size_t fn_column = table.column("Fn"), reference_column = table.column("Cw_A_hookprobe");
+  std::vector<Row> rows;
+  std::vector<std::string> summary;
+  for (size_t r = 0; r < table.rows.size(); r += plan.wigley_cw_row_stride) {
+    const real froude = table.rows[r][fn_column];
+    const real hookprobe = table.rows[r][reference_column];
+    WigleyCase c = classic_wigley(10, 1.6, froude, 40, 8);
+    const real ours_michell = michell_cw(c, froude);
+    for (const SteadyMode mode : {SteadyMode::linear, SteadyMode::nonlinear}) {
+      for (const real ppw : plan.wigley_cw_points_per_wavelength) {
+        SteadyOptions options;
+        options.mode = mode;
+        options.grid.points_per_wavelength = ppw;
+        const Run run = solve(c.problem, options,
+                              fmt::format("Wigley Fn {:.4g}, {}, {} points per wavelength", froude,
+                                          mode_name(mode), ppw));
+        const SteadySolution& s = run.s;
+        rows.push_back({num(froude, 4), mode_name(mode), num(ppw, 4), std::to_string(s.grid.size()),
+                        num(s.wave_resistance_coefficient), num(hookprobe), num(ours_michell),
+                        num(s.dynamic_sinkage_m() / c.problem.length_m), num(s.dynamic_trim_rad()),
+                        std::to_string(s.history.size()), s.converged ? "true" : "false",
+                        num(run.seconds, 4), s.message});
+        summary.push_back(fmt::format("Wigley Fn {:.4g} {:9} ppw {:>2}: Cw {:.4e} (Michell {:.4e}), "
+                                      "sinkage/L {:+.2e}, trim {:+.2e} rad, {} it., {}",
+                                      froude, mode_name(mode), ppw, s.wave_resistance_coefficient,
+                                      ours_michell, s.dynamic_sinkage_m() / c.problem.length_m,
+                                      s.dynamic_trim_rad(), s.history.size(),
+                                      s.converged ? "converged" : "NOT CONVERGED"));
+      }
+    }
+  }
+  write_csv(folder / "wigley_cw.csv",
+            {"Seakeep steady validation: wave resistance of the classic Wigley hull against Fn, " +
+                 quick_note(plan),
+             "Hull: classic Wigley, L = 1 m, L/B = 10, B/T = 1.6, 40 x 8 panels on the half hull; "
+             "free-surface grid options default except points_per_wavelength",
+             "mode linear: one Kelvin step on z = 0 at the design draft; nonlinear: Jensen's iteration, free "
+             "sinkage and trim (default SteadyOptions)",
+             "Cw = R_w / (rho/2 U^2 S), S the exact wetted surface at rest (both sides), dimensionless",
+             "sinkage_over_L: dynamic sinkage / L, + deeper; trim_rad: dynamic trim, + bow down",
+             "Cw_michell_hookprobe: column Cw_A_hookprobe of validation/reference/wigley/"
+             "michell_thin_ship_cw_numerical.csv (read at run time; empty where that table has none)",
+             "Cw_michell_ours: Michell's integral by tests/support/michell_integral.hpp (independent quadrature)",
+             "The Fn values are every row of that table; seconds = wall time of the solve"},
+            {"froude", "mode", "points_per_wavelength", "free_surface_cells", "Cw", "Cw_michell_hookprobe",
+             "Cw_michell_ours", "sinkage_over_L", "trim_rad", "iterations", "converged", "seconds", "message"},
+            rows);
+  return summary;
+}
+
+// ---------------------------------------------------------------------------------------
+// 3. Wigley wave profile at Fn 0.25 against the IHI experiment.
+
+/// Our profile as (x from the FP over L, g zeta / U^2), sorted from the bow aft.
+std::vector<Vec2> profile_from_fp(const SteadySolution& s) {
+  const real L = s.problem.length_m, U = s.problem.speed_m_s, g = s.problem.g;
+  std::vector<Vec2> out;
+  for (const Vec2& p : s.wave_profile) out.emplace_back((0.5 * L - p.x()) / L, g * p.y() / (U * U));
+  std::sort(out.begin(), out.end(), [](const Vec2& a, const Vec2& b) { return a.x() < b.x(); });
+  return out;
+}
+
+/// The highest point within the forward 20 % of the hull: (x from FP / L, height).
+Vec2 bow_crest(const std::vector<Vec2>& profile) {
+  Vec2 best(nan_value, -std::numeric_limits<real>::infinity());
+  for (const Vec2& p : profile)
+    if (p.x() <= 0.2 && p.y() > best.y()) best = p;
+  return best;
+}
+
+struct ProfileComparison {
+  real rms = 0;                ///< of ours - IHI at the IHI points
+  real rms_reversed = 0;       ///< the same if the IHI x axis ran from the AP instead
+  real best_fit_scale = 0;     ///< s minimising |ours - s IHI|: 1 if both are g zeta/U^2
+  int points = 0, extrapolated = 0;
+};
+
+ProfileComparison compare_profiles(const std::vector<Vec2>& ours, const std::vector<Vec2>& ihi) {
+  ProfileComparison c;
+  real sum = 0, sum_reversed = 0, cross = 0, ihi_squared = 0;
+  for (const Vec2& e : ihi) {
+    const real o = interpolate(ours, e.x()), o_reversed = interpolate(ours, 1 - e.x());
+    if (e.x() < ours.front().x() || e.x() > ours.back().x()) ++c.extrapolated;
+    sum += (o - e.y()) * (o - e.y());
+    sum_reversed += (o_reversed - e.y()) * (o_reversed - e.y());
+    cross += o * e.y();
+    ihi_squared += e.y() * e.y();
+    ++c.points;
+  }
+  c.rms = std::sqrt(sum / c.points);
+  c.rms_reversed = std::sqrt(sum_reversed / c.points);
+  c.best_fit_scale = cross / ihi_squared;
+  return c;
+}
+
+/// The IHI table as (x from the FP over L, g eta / U^2): its header says x/L = (x_IHI + 1)/2
+/// (column x_over_L_script) with x_IHI = -1 probably the FP, and g*eta/U^2 (uncertain).
+std::vector<Vec2> read_ihi_profile() {
+  const Table t = read_table(ihi_profile_file);
+  const size_t x = t.column("x_over_L_script"), eta = t.column("eta_g_over_U2");
+  std::vector<Vec2> out;
+  for (const auto& r : t.rows) out.emplace_back(r[x], r[eta]);
+  std::sort(out.begin(), out.end(), [](const Vec2& a, const Vec2& b) { return a.x() < b.x(); });
+  return out;
+}
+
+std::vector<std::string> run_wigley_profile(const Plan& plan, const fs::path& folder) {
+  constexpr real froude = 0.25;
+  const real ppw = plan.profile_points_per_wavelength;
+  const std::vector<Vec2> ihi = read_ihi_profile();
+  const Vec2 ihi_crest = bow_crest(ihi);
+  WigleyCase c = classic_wigley(10, 1.6, froude, 40, 8);
+  std::vector<Row> profile_rows, summary_rows;
+  std::vector<std::string> summary;
+  for (const SteadyMode mode : {SteadyMode::linear, SteadyMode::nonlinear}) {
+    SteadyOptions options;
+    options.mode = mode;
+    options.grid.points_per_wavelength = ppw;
+    const Run run =
+        solve(c.problem, options, fmt::format("Wigley profile Fn 0.25, {}, {} points per wavelength",
+                                              mode_name(mode), ppw));
+    const std::vector<Vec2> ours = profile_from_fp(run.s);
+    for (const Vec2& p : ours) profile_rows.push_back({mode_name(mode), num(p.x()), num(p.y())});
+    const ProfileComparison cmp = compare_profiles(ours, ihi);
+    const Vec2 crest = bow_crest(ours);
+    summary_rows.push_back({std::string("ours_") + mode_name(mode), num(ppw, 4), num(cmp.rms, 4),
+                            std::to_string(cmp.points), std::to_string(cmp.extrapolated),
+                            num(cmp.rms_reversed, 4), num(cmp.best_fit_scale, 4), num(crest.y(), 4),
+                            num(crest.x(), 4), run.s.converged ? "true" : "false"});
+    summary.push_back(fmt::format("profile {:9}: RMS vs IHI {:.4f} (x reversed {:.4f}), best-fit scale of "
+                                  "IHI {:.3f}, bow crest {:.4f} at x/L {:.4f} (IHI {:.3f} at {:.3f})",
+                                  mode_name(mode), cmp.rms, cmp.rms_reversed, cmp.best_fit_scale, crest.y(),
+                                  crest.x(), ihi_crest.y(), ihi_crest.x()));
+  }
+  summary_rows.push_back({"IHI_experiment", "", "", std::to_string(ihi.size()), "", "", "",
+                          num(ihi_crest.y(), 4), num(ihi_crest.x(), 4), ""});
+  const std::string hull = "Hull: classic Wigley, L = 1 m, L/B = 10, B/T = 1.6, 40 x 8 panels on the half hull; "
+                           "Fn 0.25; free-surface grid default options but points_per_wavelength " + num(ppw, 4);
+  const std::string modes = "mode linear: one Kelvin step on z = 0 at the design draft; nonlinear: Jensen's "
+                            "iteration, free sinkage and trim";
+  write_csv(folder / "wigley_profile_fn025.csv",
+            {"Seakeep steady validation: wave profile along the hull, " + quick_note(plan), hull, modes,
+             "x_over_L_from_FP: (L/2 - x)/L, 0 at the bow (FP), 1 at the stern (AP), x the earth-frame "
+             "position of the free-surface column centre next to the hull",
+             "g_zeta_over_U2: g zeta / U^2, zeta the steady elevation above the calm water (earth frame, "
+             "extrapolated from the first two rows of cells to the hull), dimensionless"},
+            {"mode", "x_over_L_from_FP", "g_zeta_over_U2"}, profile_rows);
+  write_csv(folder / "wigley_profile_summary.csv",
+            {"Seakeep steady validation: wave profile at Fn 0.25 against the IHI experiment, " + quick_note(plan),
+             hull, modes,
+             "Experiment: validation/reference/wigley/ittc1984_IHI_wave_profile_fn025.csv (copied unchanged; "
+             "read its header): x from the FP / L taken as its column x_over_L_script = (x_IHI + 1)/2, its "
+             "header saying x_IHI = -1 is probably the FP; its eta_g_over_U2 compared as it stands with our "
+             "g zeta/U^2 (the file says the convention is uncertain)",
+             "rms_difference: RMS of ours - IHI at the IHI x positions (ours interpolated linearly; "
+             "points_extrapolated of them lie beyond our outermost column centres, half a cell from the "
+             "ends, and use linear extrapolation), in g zeta/U^2",
+             "DIAGNOSTICS, not results: rms_if_x_reversed = the same RMS if the IHI x axis ran from the AP; "
+             "best_fit_scale = s minimising sum (ours - s IHI)^2 (about 1 if the IHI values are g zeta/U^2 "
+             "like ours, about 0.5 if they were 2 g zeta/U^2)",
+             "bow crest: the maximum of the tabulated points within the forward 20 % of the hull "
+             "(x_over_L_from_FP <= 0.2): height g zeta/U^2 and position x/L from the FP"},
+            {"source", "points_per_wavelength", "rms_difference", "points", "points_extrapolated",
+             "rms_if_x_reversed", "best_fit_scale", "bow_crest_g_zeta_over_U2", "bow_crest_x_over_L_from_FP",
+             "converged"},
+            summary_rows);
+  return summary;
+}
+
+// ---------------------------------------------------------------------------------------
+// 4. Grid convergence of the nonlinear solution: Wigley Fn 0.30 and the S-175.
+
+struct LevelResult {
+  real cw, sinkage_m, trim_rad;
+};
+
+real relative_change(real value, real previous) { return (value - previous) / value; }
+
+void add_level_row(std::vector<Row>& rows, std::vector<std::string>& summary, const std::string& name,
+                   int level, const GridLevel& grid, const Run& run, const LevelResult* previous) {
+  const SteadySolution& s = run.s;
+  const real L = s.problem.length_m;
+  const LevelResult now{s.wave_resistance_coefficient, s.dynamic_sinkage_m(), s.dynamic_trim_rad()};
+  auto change = [&](real a, real b) { return previous ? num(relative_change(a, b), 4) : std::string(); };
+  rows.push_back({name, std::to_string(level), num(grid.points_per_wavelength, 4),
+                  fmt::format("{}x{}", grid.length_panels, grid.girth_panels),
+                  std::to_string(s.hull_mesh.mesh.panel_count()), std::to_string(s.grid.size()), num(now.cw),
+                  num(now.sinkage_m), num(now.sinkage_m / L), num(now.trim_rad * 180 / pi), num(now.trim_rad),
+                  std::to_string(s.history.size()), s.converged ? "true" : "false", num(run.seconds, 4),
+                  change(now.cw, previous ? previous->cw : 0),
+                  change(now.sinkage_m, previous ? previous->sinkage_m : 0),
+                  change(now.trim_rad, previous ? previous->trim_rad : 0), s.message});
+  summary.push_back(fmt::format("{} level {}: Cw {:.4e}, sinkage/L {:+.3e}, trim {:+.3e} rad, {} it., {}, "
+                                "{:.0f} s",
+                                name, level, now.cw, now.sinkage_m / L, now.trim_rad, s.history.size(),
+                                s.converged ? "converged" : "NOT CONVERGED", run.seconds));
+}
+
+void grid_convergence_sweep(std::vector<Row>& rows, std::vector<std::string>& summary,
+                            const std::string& name, const std::vector<GridLevel>& levels,
+                            const std::function<SteadyProblem(const GridLevel&)>& problem_for,
+                            const SteadyOptions& base) {
+  std::optional<LevelResult> previous;
+  for (size_t i = 0; i < levels.size(); ++i) {
+    const SteadyProblem problem = problem_for(levels[i]);
+    SteadyOptions options = base;
+    options.mode = SteadyMode::nonlinear;
+    options.grid.points_per_wavelength = levels[i].points_per_wavelength;
+    const Run run = solve(problem, options,
+                          fmt::format("grid convergence {} level {} ({} ppw, hull {}x{})", name, i + 1,
+                                      levels[i].points_per_wavelength, levels[i].length_panels,
+                                      levels[i].girth_panels));
+    add_level_row(rows, summary, name, int(i + 1), levels[i], run, previous ? &*previous : nullptr);
+    previous = LevelResult{run.s.wave_resistance_coefficient, run.s.dynamic_sinkage_m(),
+                           run.s.dynamic_trim_rad()};
+  }
+}
+
+std::vector<std::string> run_grid_convergence(const Plan& plan, const fs::path& folder) {
+  std::vector<Row> rows;
+  std::vector<std::string> summary;
+  // Each level keeps its WigleyCase alive for the solve through this holder.
+  std::unique_ptr<WigleyCase> wigley;
+  grid_convergence_sweep(rows, summary, "wigley_fn030", plan.wigley_levels,
+                         [&](const GridLevel& l) {
+                           wigley = std::make_unique<WigleyCase>(
+                               classic_wigley(10, 1.6, 0.30, l.length_panels, l.girth_panels));
+                           return wigley->problem;
+                         },
+                         SteadyOptions{});
+  const S175Case s175 = load_s175();
+  grid_convergence_sweep(rows, summary, "s175_fn0275", plan.s175_levels,
+                         [&](const GridLevel& l) { return s175_problem(s175, l.length_panels, l.girth_panels); },
+                         s175.spec.steady);
+  write_csv(folder / "grid_convergence.csv",
+            {"Seakeep steady validation: grid convergence of the nonlinear solution (free sinkage and trim, "
+             "default SteadyOptions but points_per_wavelength), " + quick_note(plan),
+             "wigley_fn030: classic Wigley, L = 1 m, L/B = 10, B/T = 1.6, Fn 0.30; mass rho * panel volume, CG "
+             "over the centre of buoyancy; Cw reference area the exact wetted surface",
+             "s175_fn0275: examples/s175.yaml (read_case_file, load_hull; its Fn, environment and CG); mass "
+             "as the case says (displacement at the reference draft: rho * volume of the hull meshed even "
+             "keel at z = 0 with the level's own panels); static attitude by find_equilibrium; Cw reference "
+             "area the wetted surface at that attitude",
+             "hull_panels: length x girth requested; hull_panels_wetted: panels of the final wetted mesh "
+             "(half hull); free_surface_cells: half",
+             "Cw = R_w / (rho/2 U^2 S); sinkage: dynamic, m and / Lpp, + deeper; trim: dynamic, deg and rad, "
+             "+ bow down; seconds = wall time of the solve",
+             "*_change_vs_previous_level: (this level - previous level) / this level; the last level's "
+             "values are the relative change between the two finest grids"},
+            {"case", "level", "points_per_wavelength", "hull_panels", "hull_panels_wetted", "free_surface_cells",
+             "Cw", "sinkage_m", "sinkage_over_L", "trim_deg", "trim_rad", "iterations", "converged", "seconds",
+             "Cw_change_vs_previous_level", "sinkage_change_vs_previous_level", "trim_change_vs_previous_level",
+             "message"},
+            rows);
+  return summary;
+}
+
+// ---------------------------------------------------------------------------------------
+// 5. The S-175 at about the paper's resolution.
+
+/// The points per wavelength (to 0.05) whose default-domain grid has the cell count
+/// nearest the paper's.
+real points_per_wavelength_for_cells(const SteadyProblem& p, const FreeSurfaceGridOptions& grid,
+                                     Index target) {
+  real best = 0;
+  Index best_miss = std::numeric_limits<Index>::max();
+  for (real ppw = 6; ppw <= 30; ppw += 0.05) {
+    const Index miss = std::abs(free_surface_cells(p, grid, ppw) - target);
+    if (miss < best_miss) best = ppw, best_miss = miss;
+  }
+  return best;
+}
+
+std::vector<std::string> run_s175_paper(const Plan& plan, const fs::path& folder) {
+  const S175Case s175 = load_s175();
+  const SteadyProblem problem = s175_problem(s175, plan.s175_paper.length_panels, plan.s175_paper.girth_panels);
+  SteadyOptions options = s175.spec.steady;
+  options.mode = SteadyMode::nonlinear;
+  options.free_attitude = true;
+  options.grid.points_per_wavelength =
+      points_per_wavelength_for_cells(problem, options.grid, paper_free_surface_panels);
+  const Run run = solve(problem, options,
+                        fmt::format("S-175 at the paper's resolution ({:.2f} points per wavelength, hull {}x{})",
+                                    options.grid.points_per_wavelength, plan.s175_paper.length_panels,
+                                    plan.s175_paper.girth_panels));
+  const SteadySolution& s = run.s;
+  const real L = problem.length_m, q = 0.5 * problem.rho * problem.speed_m_s * problem.speed_m_s;
+
+  real regrid = 0, assembly = 0, factorisation = 0, evaluation = 0;
+  std::vector<Row> history;
+  for (const SteadyIteration& it : s.history) {
+    regrid += it.regrid_s, assembly += it.assembly_s, factorisation += it.factorisation_s,
+        evaluation += it.evaluation_s;
+    const real sinkage = it.attitude.sinkage_m - problem.static_attitude.sinkage_m;
+    const real trim = it.attitude.trim_rad - problem.static_attitude.trim_rad;
+    history.push_back({std::to_string(it.iteration), num(it.residual), num(it.elevation_change_m),
+                       num(sinkage / L), num(trim), num(it.wave_resistance_N),
+                       num(it.wave_resistance_N / (q * problem.reference_wetted_surface_m2)), num(it.regrid_s, 4),
+                       num(it.assembly_s, 4), num(it.factorisation_s, 4), num(it.evaluation_s, 4),
+                       num(it.total_s(), 4)});
+  }
+  const real n = real(std::max<size_t>(1, s.history.size()));
+  const std::vector<Row> rows = {
+      {"hull_panels_half", std::to_string(s.hull_mesh.mesh.panel_count()), std::to_string(paper_hull_panels),
+       "-", "final wetted mesh; requested 35 x 18"},
+      {"free_surface_cells_half", std::to_string(s.grid.size()), std::to_string(paper_free_surface_panels), "-",
+       "default domain"},
+      {"points_per_wavelength", num(options.grid.points_per_wavelength, 4), "", "-",
+       "chosen to give the cell count nearest the paper's"},
+      {"sinkage_over_Lpp", num(s.dynamic_sinkage_m() / L), num(paper_sinkage_over_lpp), "-", "+ deeper"},
+      {"sinkage", num(s.dynamic_sinkage_m()), num(paper_sinkage_over_lpp * L), "m", "+ deeper"},
+      {"trim", num(s.dynamic_trim_rad()), num(paper_trim_rad_bow_down), "rad",
+       "+ bow down; paper: 0.00045 aft, unit presumed rad"},
+      {"trim_deg", num(s.dynamic_trim_rad() * 180 / pi), num(paper_trim_rad_bow_down * 180 / pi), "deg",
+       "+ bow down"},
+      {"Cw", num(s.wave_resistance_coefficient), "", "-", "R_w / (rho/2 U^2 S), S wetted surface at rest"},
+      {"wave_resistance", num(s.wave_resistance_N), "", "N", ""},
+      {"iterations", std::to_string(s.history.size()), std::to_string(paper_iterations), "-", s.message},
+      {"converged", s.converged ? "true" : "false", "true", "-", ""},
+      {"regrid_per_iteration", num(regrid / n, 4), "", "s", "mean wall time"},
+      {"assembly_per_iteration", num(assembly / n, 4), "", "s", "mean wall time"},
+      {"factorisation_per_iteration", num(factorisation / n, 4), "", "s", "mean wall time"},
+      {"evaluation_per_iteration", num(evaluation / n, 4), "", "s", "mean wall time"},
+      {"total_seconds", num(run.seconds, 4), "", "s", "wall time of the whole solve"},
+  };
+  const std::string setup =
+      "Case: examples/s175.yaml (its Fn, environment, CG; mass rho * volume at the reference draft), hull "
+      "35 x 18 panels, nonlinear, free sinkage and trim, default free-surface domain";
+  write_csv(folder / "s175_paper.csv",
+            {"Seakeep steady validation: S-175 at about the resolution of Bertram & Thiart (1998), " +
+                 quick_note(plan),
+             setup,
+             "paper: Bertram & Thiart (1998) as quoted in /work/shared/method.md sec. 3 (sinkage 0.0025 Lpp, "
+             "trim 0.00045 aft, no unit given, presumably rad, i.e. -0.00045 rad bow-down positive; converged "
+             "in three steps; no experiment) and sec. 7 (631 hull, 1430 free-surface panels on one half)",
+             "sinkage and trim dynamic (from the floating position at rest); residual history and per-step "
+             "times in s175_paper_history.csv"},
+            {"quantity", "ours", "paper", "unit", "note"}, rows);
+  write_csv(folder / "s175_paper_history.csv",
+            {"Seakeep steady validation: S-175 at the paper's resolution, residual history, " + quick_note(plan),
+             setup,
+             "residual: max |zeta_new - zeta| over the linear solution's max |zeta| (SteadyIteration::residual); "
+             "elevation_change in m",
+             "sinkage_over_L (+ deeper), trim_rad (+ bow down): the dynamic floating position the step was solved "
+             "at; R_w and Cw of that step",
+             "regrid, assembly, factorisation, evaluation, total: wall time of the step in s"},
+            {"iteration", "residual", "elevation_change_m", "sinkage_over_L", "trim_rad", "wave_resistance_N", "Cw",
+             "regrid_s", "assembly_s", "factorisation_s", "evaluation_s", "total_s"},
+            history);
+  return {fmt::format("S-175 paper resolution ({} hull, {} free-surface cells, {:.2f} ppw): sinkage/L {:.5f} "
+                      "(paper {}), trim {:+.5f} rad (paper {:+}), Cw {:.4e}, {} it., {}; per iteration "
+                      "regrid {:.1f} s, assembly {:.1f} s, LU {:.1f} s, evaluation {:.1f} s",
+                      s.hull_mesh.mesh.panel_count(), s.grid.size(), options.grid.points_per_wavelength,
+                      s.dynamic_sinkage_m() / L, paper_sinkage_over_lpp, s.dynamic_trim_rad(),
+                      paper_trim_rad_bow_down, s.wave_resistance_coefficient, s.history.size(),
+                      s.converged ? "converged" : "NOT CONVERGED", regrid / n, assembly / n, factorisation / n,
+                      evaluation / n)};
+}
+
+// ---------------------------------------------------------------------------------------
+
+struct Part {
+  std::string name;
+  std::function<std::vector<std::string>(const Plan&, const fs::path&)> run;
+};
+
+struct PartOutcome {
+  std::string name;
+  real seconds = 0;
+  std::string status;
+  std::vector<std::string> summary;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  fs::path folder;
+  bool quick = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--quick") quick = true;
+    else if (folder.empty() && !arg.empty() && arg[0] != '-') folder = arg;
+    else {
+      std::cerr << "usage: steady_validation OUTPUT_FOLDER [--quick]\n";
+      return 2;
+    }
+  }
+  if (folder.empty()) {
+    std::cerr << "usage: steady_validation OUTPUT_FOLDER [--quick]\n";
+    return 2;
+  }
+  fs::create_directories(folder);
+  const Plan plan = quick ? quick_plan() : full_plan();
+  std::cout << "Seakeep steady validation into " << folder.string() << " (" << quick_note(plan) << ")\n";
+
+  const std::vector<Part> parts = {{"thin_ship", run_thin_ship},
+                                   {"wigley_cw", run_wigley_cw},
+                                   {"wigley_profile_fn025", run_wigley_profile},
+                                   {"grid_convergence", run_grid_convergence},
+                                   {"s175_paper", run_s175_paper}};
+  std::vector<PartOutcome> outcomes;
+  bool failed = false;
+  const Stopwatch total;
+  for (const Part& part : parts) {
+    std::cout << "\n== " << part.name << " ==\n";
+    const Stopwatch clock;
+    PartOutcome outcome{part.name, 0, "ok", {}};
+    try {
+      outcome.summary = part.run(plan, folder);
+    } catch (const std::exception& e) {
+      // One part failing (a missing file, a singular system) should not lose the others.
+      outcome.status = std::string("FAILED: ") + e.what();
+      failed = true;
+      std::cout << "  " << outcome.status << '\n';
+    }
+    outcome.seconds = clock.seconds();
+    outcomes.push_back(outcome);
+  }
+
+  std::vector<Row> times;
+  for (const PartOutcome& o : outcomes) times.push_back({o.name, num(o.seconds, 4), o.status});
+  times.push_back({"total", num(total.seconds(), 4), failed ? "some parts failed" : "ok"});
+  write_csv(folder / "run_times.csv",
+            {"Seakeep steady validation: wall time of each part, s (" + quick_note(plan) + ")"},
+            {"part", "seconds", "status"}, times);
+
+  std::cout << "\n== summary ==\n";
+  for (const PartOutcome& o : outcomes) {
+    fmt::print("{} ({:.0f} s): {}\n", o.name, o.seconds, o.status);
+    for (const std::string& line : o.summary) std::cout << "  " << line << '\n';
+  }
+  fmt::print("total {:.0f} s\n", total.seconds());
+  return failed ? 1 : 0;
+}
