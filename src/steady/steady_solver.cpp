@@ -39,17 +39,19 @@ Waterline waterline_from_profile(const std::vector<Vec2>& profile) {
 }
 
 /// The old flow at the free-surface collocation points: uniform flow for the first step,
-/// otherwise the last iterate with B_s from a central difference of the combined
-/// condition along z.
+/// otherwise the last iterate, with B_s from a forward difference of the combined
+/// condition along z (B_s only sets the convergence rate, not the fixed point).
 ///
-/// The last iterate is evaluated at the points where it was solved (`solved_at`, on the
-/// previous surface) and carried to the new points by a first-order Taylor step in z.
-/// Evaluated at the new points directly, it would be taken closer to its own raised
-/// sources, where their grid-scale ripple grows like exp(-2 pi (h - dz) / dx); its
-/// Hessian is then noise that grows with refinement and the iteration diverges (seen at
-/// 25 cells per wavelength). The fixed point is the same: there the surface stops moving.
+/// The last iterate is taken at the points where it was solved (`solved_at`, on the
+/// previous surface; `at_solved` its velocity and Hessian there, from the assembly) and
+/// carried to the new points by a first-order Taylor step in z. Evaluated at the new
+/// points directly, it would be taken closer to its own raised sources, where their
+/// grid-scale ripple grows like exp(-2 pi (h - dz) / dx); its Hessian is then noise that
+/// grows with refinement and the iteration diverges (seen at 25 cells per wavelength).
+/// The fixed point is the same: there the surface stops moving.
 std::vector<OldFlowAtPoint> old_flow_at(const std::optional<SteadyFlow>& flow,
                                         const std::vector<Vec3>& solved_at,
+                                        const std::vector<Influence>& at_solved,
                                         const std::vector<Vec3>& points,
                                         const std::vector<real>& zeta, real step_m, real U,
                                         real g, bool consistent) {
@@ -58,33 +60,44 @@ std::vector<OldFlowAtPoint> old_flow_at(const std::optional<SteadyFlow>& flow,
     for (auto& o : old) o.velocity = Vec3(-U, 0, 0);
     return old;
   }
-  const DerivativeSet gradient_and_hessian{false, true, true, false};
-  std::vector<Influence> here = flow->evaluate(solved_at, gradient_and_hessian);
-  for (size_t i = 0; i < points.size(); ++i)
-    here[i].gradient += here[i].hessian.col(2) * (points[i].z() - solved_at[i].z());
-  std::vector<Influence> above, below;
+  std::vector<Influence> above;
   if (consistent) {
-    std::vector<Vec3> up = solved_at, down = solved_at;
-    for (size_t i = 0; i < points.size(); ++i) {
-      up[i].z() += step_m;
-      down[i].z() -= step_m;
-    }
-    above = flow->evaluate(up, gradient_and_hessian);
-    below = flow->evaluate(down, gradient_and_hessian);
+    std::vector<Vec3> up = solved_at;
+    for (Vec3& p : up) p.z() += step_m;
+    above = flow->evaluate(up, {false, true, true, false});
   }
   for (size_t i = 0; i < points.size(); ++i) {
     OldFlowAtPoint& o = old[i];
-    o.velocity = here[i].gradient;
-    o.hessian = here[i].hessian;
+    o.hessian = at_solved[i].hessian;
+    o.velocity = at_solved[i].gradient + o.hessian.col(2) * (points[i].z() - solved_at[i].z());
     o.dynamic_residual = g * zeta[i] + 0.5 * o.velocity.squaredNorm() - 0.5 * U * U;
     if (consistent) {
       const real d_dz = (combined_condition_value(above[i].gradient, above[i].hessian, g) -
-                         combined_condition_value(below[i].gradient, below[i].hessian, g)) /
-                        (2 * step_m);
-      o.b_s = steady_b_coefficient(d_dz, o.velocity, o.hessian, g);
+                         combined_condition_value(at_solved[i].gradient, at_solved[i].hessian, g)) /
+                        step_m;
+      o.b_s = steady_b_coefficient(d_dz, at_solved[i].gradient, o.hessian, g);
     }
   }
   return old;
+}
+
+/// Gradient (x, y, z) and Hessian (xx, xy, xz, yy, yz, zz) at the free-surface points of
+/// every unit source, kept from the assembly: the new flow there is then nine
+/// matrix-vector products instead of a second pass over all sources. Stored transposed
+/// (sources x points) so the assembly, one point per thread, writes each contiguously.
+using SurfaceInfluence = std::array<DenseMatrix, 9>;
+
+std::vector<Influence> flow_from(const SurfaceInfluence& influence, const DenseVector& strengths, real U) {
+  std::array<DenseVector, 9> d;
+  for (int k = 0; k < 9; ++k) d[k] = influence[k].transpose() * strengths;
+  std::vector<Influence> values(size_t(strengths.size() > 0 ? d[0].size() : 0));
+  for (size_t i = 0; i < values.size(); ++i) {
+    const Index r = Index(i);
+    values[i].gradient = Vec3(d[0][r] - U, d[1][r], d[2][r]);
+    Mat3& h = values[i].hessian;
+    h << d[3][r], d[4][r], d[5][r], d[4][r], d[6][r], d[7][r], d[5][r], d[7][r], d[8][r];
+  }
+  return values;
 }
 
 /// The system matrix: hull rows d/dn = 0, free-surface rows the linearised condition;
@@ -93,9 +106,12 @@ DenseMatrix assemble_steady_system(const PanelSources& hull, const PointSources&
                                    const std::vector<Vec3>& hull_points,
                                    const std::vector<Vec3>& hull_normals,
                                    const std::vector<Vec3>& surface_points,
-                                   const std::vector<LinearisedFreeSurfaceCondition>& conditions) {
+                                   const std::vector<LinearisedFreeSurfaceCondition>& conditions,
+                                   SurfaceInfluence& influence) {
   const Index nh = hull.size(), nf = surface.size();
   DenseMatrix a(nh + nf, nh + nf);
+  for (DenseMatrix& m : influence) m.resize(nh + nf, nf);
+  DenseMatrix surface_rows(nh + nf, nf);  // transposed, like `influence`
   const std::vector<Index> self = own_source_indices(nh);
   AssemblyOptions options;
   options.self_source = self;
@@ -107,15 +123,17 @@ DenseMatrix assemble_steady_system(const PanelSources& hull, const PointSources&
   for (long i = 0; i < n; ++i) {
     const Vec3& x = surface_points[size_t(i)];
     const LinearisedFreeSurfaceCondition& c = conditions[size_t(i)];
-    for (Index j = 0; j < nh; ++j) {
-      const Influence f = hull.influence(j, x, gradient_and_hessian, false);
-      a(nh + i, j) = c.apply(f.gradient, f.hessian);
-    }
-    for (Index j = 0; j < nf; ++j) {
-      const Influence f = surface.influence(j, x, gradient_and_hessian, false);
-      a(nh + i, nh + j) = c.apply(f.gradient, f.hessian);
-    }
+    auto store = [&](Index column, const Influence& f) {
+      surface_rows(column, i) = c.apply(f.gradient, f.hessian);
+      for (int k = 0; k < 3; ++k) influence[size_t(k)](column, i) = f.gradient[k];
+      const Mat3& h = f.hessian;
+      const real hessian[6] = {h(0, 0), h(0, 1), h(0, 2), h(1, 1), h(1, 2), h(2, 2)};
+      for (int k = 0; k < 6; ++k) influence[size_t(3 + k)](column, i) = hessian[k];
+    };
+    for (Index j = 0; j < nh; ++j) store(j, hull.influence(j, x, gradient_and_hessian, false));
+    for (Index j = 0; j < nf; ++j) store(nh + j, surface.influence(j, x, gradient_and_hessian, false));
   }
+  a.bottomRows(nf) = surface_rows.transpose();
   return a;
 }
 
@@ -209,7 +227,8 @@ SteadySolution solve_steady(const SteadyProblem& problem, const SteadyOptions& o
   real linear_max = 0;
   const real z_step = 0.02 * grid.spacing_m();
   std::vector<Vec2> profile;
-  std::vector<Vec3> previous_points;
+  std::vector<Vec3> previous_points;     // where the last iterate was solved
+  std::vector<Influence> previous_values;  // its velocity and Hessian there
 
   for (int k = 0; k < iterations; ++k) {
     SteadyIteration step;
@@ -227,16 +246,17 @@ SteadySolution solve_steady(const SteadyProblem& problem, const SteadyOptions& o
     PointSources surface(grid.source_points(zeta), ImageSystem::symmetric_in_y());
     const std::vector<Vec3> hull_points = hull.collocation_points();
     const std::vector<Vec3> hull_normals = hull.collocation_normals();
-    const std::vector<OldFlowAtPoint> old = old_flow_at(flow, previous_points, points, zeta, z_step,
-                                                        U, g, options.consistent_linearisation);
-    previous_points = points;
+    const std::vector<OldFlowAtPoint> old = old_flow_at(flow, previous_points, previous_values, points,
+                                                        zeta, z_step, U, g, options.consistent_linearisation);
     std::vector<LinearisedFreeSurfaceCondition> conditions;
     conditions.reserve(old.size());
     for (const auto& o : old) conditions.push_back(linearise_free_surface_condition(o, U, g));
     step.regrid_s = seconds_since(t);
 
     t = Clock::now();
-    DenseMatrix a = assemble_steady_system(hull, surface, hull_points, hull_normals, points, conditions);
+    SurfaceInfluence influence;
+    DenseMatrix a = assemble_steady_system(hull, surface, hull_points, hull_normals, points, conditions,
+                                           influence);
     DenseVector rhs(a.rows());
     for (Index i = 0; i < hull.size(); ++i) rhs[i] = U * hull_normals[size_t(i)].x();
     for (Index i = 0; i < surface.size(); ++i) rhs[hull.size() + i] = conditions[size_t(i)].rhs;
@@ -253,7 +273,7 @@ SteadySolution solve_steady(const SteadyProblem& problem, const SteadyOptions& o
     // New surface from the dynamic condition on the current one (method.md sec. 3, step 3).
     // In the consistent form the step is Newton's on the dynamic condition, with
     // d/dzeta (g zeta + |grad Phi|^2 / 2) = g + a_z = a_g,z of the old flow.
-    const std::vector<Influence> at_surface = new_flow.evaluate(points, {false, true, false, false});
+    std::vector<Influence> at_surface = flow_from(influence, strengths, U);
     std::vector<real> zeta_new(zeta.size());
     for (size_t i = 0; i < zeta.size(); ++i) {
       const real residual = g * zeta[i] + 0.5 * at_surface[i].gradient.squaredNorm() - 0.5 * U * U;
@@ -315,6 +335,8 @@ SteadySolution solve_steady(const SteadyProblem& problem, const SteadyOptions& o
     for (size_t i = 0; i < zeta.size(); ++i) zeta[i] += options.relaxation * (zeta_new[i] - zeta[i]);
     if (!nonlinear) zeta = zeta_new;
     flow.emplace(std::move(new_flow));
+    previous_points = points;
+    previous_values = std::move(at_surface);
     profile = grid.profile_at_inner_edge(zeta);
     attitude = next;
 

@@ -411,6 +411,22 @@ std::vector<std::string> run_thin_ship(const Plan& plan, const fs::path& folder)
 // ---------------------------------------------------------------------------------------
 // 2. Wigley Cw against Fn: linear and nonlinear, two grids, against the Michell table.
 
+/// Michell's Cw of the L/B = 10 Wigley on a fine Fn grid, so the figure can draw the curve
+/// with its humps and hollows rather than straight lines between the table's few points.
+void write_michell_curve(const fs::path& folder, const Plan& plan) {
+  const WigleyCase c = classic_wigley(10, 1.6, 0.3, 40, 8);
+  std::vector<Row> rows;
+  for (int i = 0; i <= 70; ++i) {
+    const real froude = 0.18 + 0.005 * i;
+    rows.push_back({num(froude, 4), num(michell_cw(c, froude))});
+  }
+  write_csv(folder / "wigley_cw_michell_curve.csv",
+            {"Michell thin-ship Cw of the classic Wigley hull, L/B = 10, B/T = 1.6, by the quadrature of "
+             "tests/support/michell_integral.hpp, for drawing; " + quick_note(plan),
+             "Cw = R_w / (rho/2 U^2 S), S the exact wetted surface of both sides to z = 0, dimensionless"},
+            {"froude", "Cw_michell_ours"}, rows);
+}
+
 std::vector<std::string> run_wigley_cw(const Plan& plan, const fs::path& folder) {
   const Table table = read_table(michell_table_file);
   const size_t fn_column = table.column("Fn"), reference_column = table.column("Cw_A_hookprobe");
@@ -460,6 +476,7 @@ std::vector<std::string> run_wigley_cw(const Plan& plan, const fs::path& folder)
             {"froude", "mode", "points_per_wavelength", "free_surface_cells", "Cw", "Cw_michell_hookprobe",
              "Cw_michell_ours", "sinkage_over_L", "trim_rad", "iterations", "converged", "seconds", "message"},
             rows);
+  write_michell_curve(folder, plan);
   return summary;
 }
 
