@@ -50,6 +50,17 @@ numerics:
     band_height_m: 1.0
     length_clustering: 0.3
     girth_clustering: 0.7
+steady:
+  mode: linear
+  attitude: fixed
+  linearisation: quasi_newton
+  max_iterations: 12
+  tolerance: 2.0e-4
+  relaxation: 0.8
+  free_surface:
+    points_per_wavelength: 18
+    behind_lengths: 1.5
+    source_height_spacings: 2
 outputs:
   directory: out/s175
 )";
@@ -134,6 +145,22 @@ TEST(case_file, FullCaseParsesWithTheRightValues) {
   EXPECT_DOUBLE_EQ(cf.hull_mesh.girth_clustering, 0.7);
 
   EXPECT_EQ(cf.outputs.directory, dir / "out/s175");
+}
+
+TEST(case_file, SteadySectionParsesAndDefaults) {
+  const CaseFile cf = read_text(base_case, "steady");
+  EXPECT_EQ(cf.steady.mode, SteadyMode::linear);
+  EXPECT_FALSE(cf.steady.free_attitude);
+  EXPECT_FALSE(cf.steady.consistent_linearisation);
+  EXPECT_EQ(cf.steady.max_iterations, 12);
+  EXPECT_DOUBLE_EQ(cf.steady.tolerance, 2.0e-4);
+  EXPECT_DOUBLE_EQ(cf.steady.relaxation, 0.8);
+  EXPECT_DOUBLE_EQ(cf.steady.grid.points_per_wavelength, 18);
+  EXPECT_DOUBLE_EQ(cf.steady.grid.behind_lengths, 1.5);
+  EXPECT_DOUBLE_EQ(cf.steady.grid.source_height_spacings, 2);
+  const FreeSurfaceGridOptions defaults;
+  EXPECT_DOUBLE_EQ(cf.steady.grid.ahead_lengths, defaults.ahead_lengths);
+  EXPECT_DOUBLE_EQ(cf.steady.attitude_relaxation, 1.0);
 }
 
 TEST(case_file, MinimalCaseTakesTheDefaults) {
@@ -351,6 +378,11 @@ const std::vector<BadCase> bad_cases = {
     {"indefinite inertia", "  radii_of_gyration_m: [8.33, 42.0, 42.0]",
      "  inertia_kg_m2: [[1, 2, 0], [2, 1, 0], [0, 0, 1]] #<", "loading.inertia_kg_m2",
      "positive definite"},
+    {"unknown steady mode", "  mode: linear", "  mode: kelvin #<", "steady.mode", "kelvin"},
+    {"steady tolerance too large", "  tolerance: 2.0e-4", "  tolerance: 1 #<", "steady.tolerance",
+     "must be in [1e-08, 0.5]"},
+    {"unknown free-surface key", "    behind_lengths: 1.5", "    behind_length: 1.5 #<",
+     "steady.free_surface.behind_length", "behind_lengths"},
     // empty lists and bad ranges
     {"empty headings", "  headings_deg: [180, 150]", "  headings_deg: [] #<", "waves.headings_deg",
      "must not be empty"},
@@ -456,7 +488,10 @@ TEST(case_file, YamlSyntaxErrorHasYamlCppPosition) {
 
 TEST(case_file, DocumentShapeErrors) {
   expect_error("a list, not a map", "- name: x\n", 1, "", "expected a map");
-  expect_error("two documents", base_case + "---\nname: again\n", 35, "", "YAML documents");
+  // The error points at the second document's first key, the line after the '---'.
+  const int second_document_line = 2 + int(std::count(base_case.begin(), base_case.end(), '\n'));
+  expect_error("two documents", base_case + "---\nname: again\n", second_document_line, "",
+               "YAML documents");
   expect_error("complex key", edited("  beam_m: 25.4", "  ? [beam]\n  : 25.4"), 5, "hull",
                "keys must be plain names");
 }
