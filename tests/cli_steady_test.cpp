@@ -83,7 +83,7 @@ TEST(CliSteady, ACoarseGridIsWarnedAbout) {
   const auto dir = scratch_dir("cli-steady-coarse");
   write_text(dir / "case.yaml",
              wigley_case(0.1, "froude: 0.3",
-                         "steady:\n  mode: linear\n  free_surface: {points_per_wavelength: 6}\n"));
+                         "steady:\n  mode: linear\n  free_surface: {points_per_wavelength: 6, cells_along_hull: 2}\n"));
   const auto r = run_seakeep(fmt::format("steady {} -o {}", quoted(dir / "case.yaml"), quoted(dir / "out")));
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("warning: free surface: 6.2 cells per Kelvin wavelength"), std::string::npos)

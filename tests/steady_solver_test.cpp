@@ -165,6 +165,7 @@ TEST(SteadySolver, WarnsWhenTheGridIsTooCoarseForTheWavelength) {
   SteadyOptions options;
   options.mode = SteadyMode::linear;
   options.grid.points_per_wavelength = 6;
+  options.grid.cells_along_hull = 2;  // let the wavelength alone set the spacing
   const SteadySolution s = solve(c, options);
   ASSERT_FALSE(s.warnings.empty());
   EXPECT_NE(s.warnings.front().find("cells per Kelvin wavelength"), std::string::npos);

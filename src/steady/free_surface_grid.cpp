@@ -17,8 +17,9 @@ FreeSurfaceGrid::FreeSurfaceGrid(real length_m, real x_stern, real x_bow,
     throw std::invalid_argument("free-surface grid: wavelength and waterline length must be > 0");
   // Whole cells along the waterline, so the grid has nodes at the bow and the stern where
   // the inner edge has its kinks.
-  const int hull_cells = std::max(2, int(std::ceil((x_bow - x_stern) * options.points_per_wavelength /
-                                                   kelvin_wavelength_m)));
+  const int hull_cells = std::max({2, options.cells_along_hull,
+                                   int(std::ceil((x_bow - x_stern) * options.points_per_wavelength /
+                                                 kelvin_wavelength_m))});
   dx_ = (x_bow - x_stern) / hull_cells;
   const int ahead = std::max(1, int(std::round(options.ahead_lengths * length_m / dx_)));
   const int behind = std::max(1, int(std::round(options.behind_lengths * length_m / dx_)));

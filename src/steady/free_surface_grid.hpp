@@ -13,6 +13,9 @@ namespace seakeep {
 /// Grid parameters (docs/case-file.md, steady.free_surface). Lengths in Lpp.
 struct FreeSurfaceGridOptions {
   real points_per_wavelength = 15;  ///< cells per Kelvin wavelength 2 pi U^2 / g along x
+  /// At least this many cells along the waterline, whatever the wavelength: at high Fn
+  /// the hull's own near field, not the wave, sets the spacing.
+  int cells_along_hull = 30;
   real ahead_lengths = 0.5;         ///< upstream edge, ahead of the bow
   real behind_lengths = 1.0;        ///< downstream edge, behind the stern
   real side_lengths = 1.0;          ///< outer edge, from the centreline
