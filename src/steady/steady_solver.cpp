@@ -110,8 +110,15 @@ DenseMatrix assemble_steady_system(const PanelSources& hull, const PointSources&
                                    SurfaceInfluence& influence) {
   const Index nh = hull.size(), nf = surface.size();
   DenseMatrix a(nh + nf, nh + nf);
-  for (DenseMatrix& m : influence) m.resize(nh + nf, nf);
   DenseMatrix surface_rows(nh + nf, nf);  // transposed, like `influence`
+  // Written once and large: transparent huge pages spare most of the first-touch faults
+  // (docs/performance.md).
+  detail::advise_huge_pages(a);
+  detail::advise_huge_pages(surface_rows);
+  for (DenseMatrix& m : influence) {
+    m.resize(nh + nf, nf);
+    detail::advise_huge_pages(m);
+  }
   const std::vector<Index> self = own_source_indices(nh);
   AssemblyOptions options;
   options.self_source = self;
