@@ -53,7 +53,7 @@ numerics:
 steady:
   mode: linear
   attitude: fixed
-  linearisation: quasi_newton
+  linearisation: consistent
   max_iterations: 12
   tolerance: 2.0e-4
   relaxation: 0.8
@@ -151,7 +151,7 @@ TEST(case_file, SteadySectionParsesAndDefaults) {
   const CaseFile cf = read_text(base_case, "steady");
   EXPECT_EQ(cf.steady.mode, SteadyMode::linear);
   EXPECT_FALSE(cf.steady.free_attitude);
-  EXPECT_FALSE(cf.steady.consistent_linearisation);
+  EXPECT_TRUE(cf.steady.consistent_linearisation);
   EXPECT_EQ(cf.steady.max_iterations, 12);
   EXPECT_DOUBLE_EQ(cf.steady.tolerance, 2.0e-4);
   EXPECT_DOUBLE_EQ(cf.steady.relaxation, 0.8);

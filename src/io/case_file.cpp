@@ -320,7 +320,7 @@ SteadyOptions read_steady(const Value& v) {
     steady.mode = x->choice({"nonlinear", "linear"}) == 0 ? SteadyMode::nonlinear : SteadyMode::linear;
   if (auto x = m.get("attitude")) steady.free_attitude = x->choice({"free", "fixed"}) == 0;
   if (auto x = m.get("linearisation"))
-    steady.consistent_linearisation = x->choice({"consistent", "quasi_newton"}) == 0;
+    steady.consistent_linearisation = x->choice({"quasi_newton", "consistent"}) == 1;
   if (auto x = m.get("max_iterations")) steady.max_iterations = x->integer(1);
   if (auto x = m.get("tolerance")) steady.tolerance = x->in_range(1e-8, 0.5);
   if (auto x = m.get("relaxation")) steady.relaxation = x->in_range(0.05, 1);

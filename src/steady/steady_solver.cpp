@@ -277,16 +277,15 @@ SteadySolution solve_steady(const SteadyProblem& problem, const SteadyOptions& o
     t = Clock::now();
     const Index nh = hull.size();
     SteadyFlow new_flow(U, hull, strengths.head(nh), surface, strengths.tail(surface.size()));
-    // New surface from the dynamic condition on the current one (method.md sec. 3, step 3).
-    // In the consistent form the step is Newton's on the dynamic condition, with
-    // d/dzeta (g zeta + |grad Phi|^2 / 2) = g + a_z = a_g,z of the old flow.
+    // New surface from the dynamic condition on the current one (method.md sec. 3, step 3)
+    // by a Newton step: d/dzeta (g zeta + |grad Phi|^2 / 2) = g + a_z = a_g,z of the old
+    // flow (kept at least g/2, short of breaking). Dividing by g instead (method.md's
+    // zeta = (U^2 - |grad Phi|^2) / 2g) has the same fixed point and needs 2-3 more steps.
     std::vector<Influence> at_surface = flow_from(influence, strengths, U);
     std::vector<real> zeta_new(zeta.size());
     for (size_t i = 0; i < zeta.size(); ++i) {
       const real residual = g * zeta[i] + 0.5 * at_surface[i].gradient.squaredNorm() - 0.5 * U * U;
-      real slope = g;
-      if (options.consistent_linearisation)
-        slope = std::max(0.5 * g, g + (old[i].hessian * old[i].velocity).z());
+      const real slope = std::max(0.5 * g, g + (old[i].hessian * old[i].velocity).z());
       zeta_new[i] = zeta[i] - residual / slope;
     }
     HullLoads loads = hull_loads(new_flow, hull_points, U, rho, g);

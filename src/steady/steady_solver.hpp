@@ -29,9 +29,12 @@ struct SteadyOptions {
   real tolerance = 1e-3;
   real relaxation = 1.0;           ///< under-relaxation of the elevation update
   real attitude_relaxation = 1.0;  ///< and of the sinkage and trim update
-  /// Linearise the surface position too (the B_s term, method.md sec. 3); false gives the
-  /// quasi-Newton form with the surface frozen.
-  bool consistent_linearisation = true;
+  /// Linearise the surface position too (the B_s term, method.md sec. 3). Off by default:
+  /// B_s needs third derivatives of the last iterate, whose grid-scale noise made the
+  /// Wigley diverge at Fn >= 0.32 on 0.02 L grids; the quasi-Newton form (surface frozen,
+  /// with the Newton surface update) converges there in 9 steps and as fast as the
+  /// consistent form on the default grids.
+  bool consistent_linearisation = false;
   FreeSurfaceGridOptions grid;
 };
 
