@@ -6,11 +6,12 @@
 #     convergence on the Wigley and the S-175, and the S-175 at the paper's resolution;
 #   - CSV files into validation/results/steady/, figures into docs/figures/steady_*.png
 #     (matplotlib from Debian's /usr/bin/python3).
-# Takes about 30-40 minutes on a 2-core machine (the thin-ship grids of up to ~6000 cells and
-# the nonlinear Wigley sweep dominate).
+# Takes about 10 minutes on a 2-core machine (measured 9 min, 13 min while other jobs ran;
+# the Wigley Cw sweep is two thirds of it, its nonlinear Fn 0.20 case at 7000 free-surface
+# cells alone almost 3 min).
 #
 # Usage: scripts/validate-steady.sh [--quick]
-#   --quick: coarse grids and few cases (about a minute and a half), to try the program out.
+#   --quick: coarse grids and few cases (about a minute), to try the program out.
 #   Its CSVs and figures go to build/validation-steady-quick/ instead, so a quick run never
 #   overwrites the results of a full one.
 set -euo pipefail

@@ -98,26 +98,38 @@ def wigley_cw(csv_folder, fig_folder):
             label="Michell (hookprobe/naval-ai table)")
     grids = sorted({r["points_per_wavelength"] for r in rows}, key=float)
     styles = {g: ("--", "white") if i == 0 and len(grids) > 1 else ("-", None) for i, g in enumerate(grids)}
+    # Lines through converged solutions only: a diverged iteration's Cw is meaningless (it can
+    # be -3e4) and would swamp the axis; those Fn get a marker on the axis instead.
     unconverged = []
     for mode, colour in (("linear", LINEAR), ("nonlinear", NONLINEAR)):
         for g in grids:
             sel = sorted((r for r in rows if r["mode"] == mode and r["points_per_wavelength"] == g),
                          key=lambda r: number(r["froude"]))
+            good = [r for r in sel if r["converged"] == "true"]
             line, face = styles[g]
-            ax.plot([number(r["froude"]) for r in sel], [1e3 * number(r["Cw"]) for r in sel], "o" + line,
+            ax.plot([number(r["froude"]) for r in good], [1e3 * number(r["Cw"]) for r in good], "o" + line,
                     color=colour, mfc=face or colour, ms=5,
                     label=f"ours, {mode}{', free sinkage and trim' if mode == 'nonlinear' else ''}, "
                           f"{float(g):g} points/wavelength")
-            unconverged += [r for r in sel if r["converged"] != "true"]
-    if unconverged:
-        ax.plot([number(r["froude"]) for r in unconverged], [1e3 * number(r["Cw"]) for r in unconverged],
-                "s", mfc="none", mec="k", ms=11, label="not converged")
+            unconverged += [(r, colour, face) for r in sel if r["converged"] != "true"]
+    for i, (r, colour, face) in enumerate(unconverged):
+        ax.plot([number(r["froude"])], [0.08], "v", color=colour, mfc=face or colour, ms=8, clip_on=False,
+                label=f"{r['mode']} iteration diverged ({float(r['points_per_wavelength']):g} points/wavelength; "
+                      "value not shown)" if i == 0 else None)
+    floored = sorted({number(r["froude"]) for r in rows
+                      if number(r["actual_points_per_wavelength"]) > 1.05 * number(r["points_per_wavelength"])})
+    if floored:
+        ax.text(0.99, 0.06, f"At Fn >= {floored[0]:g} the grids are finer than the points/wavelength say: at\n"
+                "least 30 (15 points) or 50 (25 points) cells along the hull; the actual\n"
+                "points per wavelength are in wigley_cw.csv", transform=ax.transAxes, ha="right",
+                va="bottom", fontsize=7, color="0.3")
     ax.set_xlabel("Froude number Fn = U / √(gL)  (–)")
     ax.set_ylabel("Cw × 10³  (Cw = R_w / (½ρU²S), S wetted surface at rest)")
     ax.set_title("Classic Wigley hull (L/B 10, B/T 1.6), hull 40 × 8 panels:\nwave resistance, "
                  "ours against Michell's thin-ship theory", fontsize=11)
     ax.grid(alpha=0.3)
-    ax.set_ylim(bottom=0)
+    ax.set_ylim(0, 1.1e3 * max([number(r["Cw_michell_ours"]) for r in rows]
+                               + [number(r["Cw"]) for r in rows if r["converged"] == "true"]))
     ax.legend(fontsize=7.5, loc="upper left")
     finish(fig, fig_folder, "steady_wigley_cw.png", is_quick(path))
 
@@ -159,6 +171,11 @@ def grid_convergence(csv_folder, fig_folder):
     quantities = [("Cw", "wave resistance", "Cw × 10³", 1e3),
                   ("sinkage_over_L", "dynamic sinkage", "sinkage / L × 10³  (+ deeper)", 1e3),
                   ("trim_rad", "dynamic trim", "trim × 10³ rad  (+ bow down)", 1e3)]
+    # The paper's S-175 sinkage and trim (method.md sec. 3), as the program wrote them.
+    paper = {}
+    if (csv_folder / "s175_paper.csv").exists():
+        values = {r["quantity"]: r["paper"] for r in read_csv(csv_folder / "s175_paper.csv")}
+        paper = {"sinkage_over_L": number(values["sinkage_over_Lpp"]), "trim_rad": number(values["trim"])}
     fig, axes = plt.subplots(len(cases), len(quantities), figsize=(11, 6.5))
     for row_axes, (case, title) in zip(axes, cases):
         sel = sorted((r for r in rows if r["case"] == case), key=lambda r: int(r["level"]))
@@ -170,6 +187,12 @@ def grid_convergence(csv_folder, fig_folder):
                 ax.annotate(f"hull {r['hull_panels']}\n{r['free_surface_cells']} cells"
                             + ("" if r["converged"] == "true" else "\nNOT CONVERGED"),
                             (xi, yi), textcoords="offset points", xytext=(4, 4), fontsize=6.5)
+            if case.startswith("s175") and paper.get(key) is not None:
+                ax.axhline(scale * paper[key], color="k", ls="--", lw=1)
+                ax.text(0.02, scale * paper[key], "Bertram & Thiart (1998), 1430 cells", fontsize=7,
+                        va="bottom", transform=ax.get_yaxis_transform())
+            if min(y) < 0 < max(y):
+                ax.axhline(0, color="0.5", lw=0.8)
             ax.set_xlabel("points per Kelvin wavelength  (–)")
             ax.set_ylabel(label)
             ax.set_title(f"{title}: {name}", fontsize=9)

@@ -161,6 +161,12 @@ struct Run {
 
 const char* mode_name(SteadyMode mode) { return mode == SteadyMode::linear ? "linear" : "nonlinear"; }
 
+/// Cells per Kelvin wavelength of the grid actually made: more than requested where the
+/// floor of cells_along_hull (FreeSurfaceGridOptions) sets the spacing.
+real actual_points_per_wavelength(const SteadySolution& s) {
+  return s.grid.points_per_wavelength(kelvin_wavelength(s.problem.speed_m_s, s.problem.g));
+}
+
 Run solve(const SteadyProblem& problem, const SteadyOptions& options, const std::string& label) {
   std::cout << label << " ..." << std::endl;
   const Stopwatch clock;
@@ -369,7 +375,8 @@ std::vector<std::string> run_thin_ship(const Plan& plan, const fs::path& folder)
                                                           sweep.froude, ppw));
       const real cw = r.s.wave_resistance_coefficient;
       cws.push_back(cw);
-      rows.push_back({num(sweep.froude, 4), "computed", num(ppw, 4), std::to_string(r.s.grid.size()),
+      rows.push_back({num(sweep.froude, 4), "computed", num(ppw, 4), num(actual_points_per_wavelength(r.s), 4),
+                      std::to_string(r.s.grid.size()),
                       std::to_string(r.s.hull_mesh.mesh.panel_count()), num(cw), num(reference),
                       num(cw / reference - 1, 4), num(r.seconds, 4)});
       summary.push_back(fmt::format("thin ship Fn {:.2f} ppw {:>3}: Cw {:.4e}, Michell {:.4e}, {:+.1f} %",
@@ -381,7 +388,7 @@ std::vector<std::string> run_thin_ship(const Plan& plan, const fs::path& folder)
       const real extrapolated = richardson_first_order(coarse, cws[n - 2], fine, cws[n - 1]);
       rows.push_back({num(sweep.froude, 4),
                       fmt::format("richardson_extrapolation_first_order_from_{}_and_{}", coarse, fine),
-                      "inf", "", "", num(extrapolated), num(reference), num(extrapolated / reference - 1, 4),
+                      "inf", "", "", "", num(extrapolated), num(reference), num(extrapolated / reference - 1, 4),
                       ""});
       summary.push_back(fmt::format("thin ship Fn {:.2f} extrapolated ({}, {}): Cw {:.4e}, {:+.1f} %",
                                     sweep.froude, coarse, fine, extrapolated,
@@ -398,11 +405,14 @@ std::vector<std::string> run_thin_ship(const Plan& plan, const fs::path& folder)
              "of tests/support/michell_integral.hpp, the same S as Michell's Cw), dimensionless",
              "Cw_michell: Michell's thin-ship integral by the independent quadrature of "
              "tests/support/michell_integral.hpp (Wehausen 1973; Tuck 1989)",
+             "points_per_wavelength requested; actual_points_per_wavelength = Kelvin wavelength / the grid's "
+             "spacing (whole cells along the waterline)",
              "relative_difference = Cw / Cw_michell - 1; seconds = wall time of the solve",
              "kind = computed: a solve; kind = richardson_extrapolation_first_order_from_A_and_B: NOT a solve, "
              "the zero-spacing limit from the two finest grids A and B assuming the error is FIRST ORDER in "
              "the spacing, Cw0 = (h_A Cw_B - h_B Cw_A)/(h_A - h_B), h = 1/points_per_wavelength"},
-            {"froude", "kind", "points_per_wavelength", "free_surface_cells", "hull_panels", "Cw",
+            {"froude", "kind", "points_per_wavelength", "actual_points_per_wavelength", "free_surface_cells",
+             "hull_panels", "Cw",
              "Cw_michell", "relative_difference", "seconds"},
             rows);
   return summary;
@@ -416,8 +426,8 @@ std::vector<std::string> run_thin_ship(const Plan& plan, const fs::path& folder)
 void write_michell_curve(const fs::path& folder, const Plan& plan) {
   const WigleyCase c = classic_wigley(10, 1.6, 0.3, 40, 8);
   std::vector<Row> rows;
-  for (int i = 0; i <= 70; ++i) {
-    const real froude = 0.18 + 0.005 * i;
+  for (int i = 0; i <= 350; ++i) {
+    const real froude = 0.18 + 0.001 * i;
     rows.push_back({num(froude, 4), num(michell_cw(c, froude))});
   }
   write_csv(folder / "wigley_cw_michell_curve.csv",
@@ -430,6 +440,12 @@ void write_michell_curve(const fs::path& folder, const Plan& plan) {
 std::vector<std::string> run_wigley_cw(const Plan& plan, const fs::path& folder) {
   const Table table = read_table(michell_table_file);
   const size_t fn_column = table.column("Fn"), reference_column = table.column("Cw_A_hookprobe");
+  // The default grid's floor of cells along the hull sets the spacing at high Fn; scaling it
+  // with the points per wavelength keeps the second grid finer there too.
+  const FreeSurfaceGridOptions defaults;
+  auto floor_for = [&](real ppw) {
+    return int(std::lround(defaults.cells_along_hull * ppw / defaults.points_per_wavelength));
+  };
   std::vector<Row> rows;
   std::vector<std::string> summary;
   for (size_t r = 0; r < table.rows.size(); r += plan.wigley_cw_row_stride) {
@@ -442,11 +458,14 @@ std::vector<std::string> run_wigley_cw(const Plan& plan, const fs::path& folder)
         SteadyOptions options;
         options.mode = mode;
         options.grid.points_per_wavelength = ppw;
+        options.grid.cells_along_hull = floor_for(ppw);
         const Run run = solve(c.problem, options,
                               fmt::format("Wigley Fn {:.4g}, {}, {} points per wavelength", froude,
                                           mode_name(mode), ppw));
         const SteadySolution& s = run.s;
-        rows.push_back({num(froude, 4), mode_name(mode), num(ppw, 4), std::to_string(s.grid.size()),
+        rows.push_back({num(froude, 4), mode_name(mode), num(ppw, 4), std::to_string(options.grid.cells_along_hull),
+                        num(actual_points_per_wavelength(s), 4),
+                        std::to_string(s.grid.size()),
                         num(s.wave_resistance_coefficient), num(hookprobe), num(ours_michell),
                         num(s.dynamic_sinkage_m() / c.problem.length_m), num(s.dynamic_trim_rad()),
                         std::to_string(s.history.size()), s.converged ? "true" : "false",
@@ -464,7 +483,10 @@ std::vector<std::string> run_wigley_cw(const Plan& plan, const fs::path& folder)
             {"Seakeep steady validation: wave resistance of the classic Wigley hull against Fn, " +
                  quick_note(plan),
              "Hull: classic Wigley, L = 1 m, L/B = 10, B/T = 1.6, 40 x 8 panels on the half hull; "
-             "free-surface grid options default except points_per_wavelength",
+             "free-surface grid options default except points_per_wavelength (requested) and the floor "
+             "cells_along_hull, scaled with it from the defaults (15 and 30) so that the finer grid is finer at "
+             "every Fn (25 and 50); actual_points_per_wavelength is higher than requested where that floor sets "
+             "the spacing (high Fn)",
              "mode linear: one Kelvin step on z = 0 at the design draft; nonlinear: Jensen's iteration, free "
              "sinkage and trim (default SteadyOptions)",
              "Cw = R_w / (rho/2 U^2 S), S the exact wetted surface at rest (both sides), dimensionless",
@@ -473,7 +495,9 @@ std::vector<std::string> run_wigley_cw(const Plan& plan, const fs::path& folder)
              "michell_thin_ship_cw_numerical.csv (read at run time; empty where that table has none)",
              "Cw_michell_ours: Michell's integral by tests/support/michell_integral.hpp (independent quadrature)",
              "The Fn values are every row of that table; seconds = wall time of the solve"},
-            {"froude", "mode", "points_per_wavelength", "free_surface_cells", "Cw", "Cw_michell_hookprobe",
+            {"froude", "mode", "points_per_wavelength", "cells_along_hull", "actual_points_per_wavelength",
+             "free_surface_cells", "Cw",
+             "Cw_michell_hookprobe",
              "Cw_michell_ours", "sinkage_over_L", "trim_rad", "iterations", "converged", "seconds", "message"},
             rows);
   write_michell_curve(folder, plan);
@@ -503,24 +527,27 @@ Vec2 bow_crest(const std::vector<Vec2>& profile) {
 struct ProfileComparison {
   real rms = 0;                ///< of ours - IHI at the IHI points
   real rms_reversed = 0;       ///< the same if the IHI x axis ran from the AP instead
+  real rms_if_doubled = 0;     ///< the same if the IHI values were 2 g zeta/U^2 (IHI / 2)
   real best_fit_scale = 0;     ///< s minimising |ours - s IHI|: 1 if both are g zeta/U^2
   int points = 0, extrapolated = 0;
 };
 
 ProfileComparison compare_profiles(const std::vector<Vec2>& ours, const std::vector<Vec2>& ihi) {
   ProfileComparison c;
-  real sum = 0, sum_reversed = 0, cross = 0, ihi_squared = 0;
+  real sum = 0, sum_reversed = 0, sum_doubled = 0, cross = 0, ihi_squared = 0;
   for (const Vec2& e : ihi) {
     const real o = interpolate(ours, e.x()), o_reversed = interpolate(ours, 1 - e.x());
     if (e.x() < ours.front().x() || e.x() > ours.back().x()) ++c.extrapolated;
     sum += (o - e.y()) * (o - e.y());
     sum_reversed += (o_reversed - e.y()) * (o_reversed - e.y());
+    sum_doubled += (o - 0.5 * e.y()) * (o - 0.5 * e.y());
     cross += o * e.y();
     ihi_squared += e.y() * e.y();
     ++c.points;
   }
   c.rms = std::sqrt(sum / c.points);
   c.rms_reversed = std::sqrt(sum_reversed / c.points);
+  c.rms_if_doubled = std::sqrt(sum_doubled / c.points);
   c.best_fit_scale = cross / ihi_squared;
   return c;
 }
@@ -557,14 +584,17 @@ std::vector<std::string> run_wigley_profile(const Plan& plan, const fs::path& fo
     const Vec2 crest = bow_crest(ours);
     summary_rows.push_back({std::string("ours_") + mode_name(mode), num(ppw, 4), num(cmp.rms, 4),
                             std::to_string(cmp.points), std::to_string(cmp.extrapolated),
-                            num(cmp.rms_reversed, 4), num(cmp.best_fit_scale, 4), num(crest.y(), 4),
+                            num(cmp.rms_reversed, 4), num(cmp.rms_if_doubled, 4), num(cmp.best_fit_scale, 4),
+                            num(crest.y(), 4),
                             num(crest.x(), 4), run.s.converged ? "true" : "false"});
-    summary.push_back(fmt::format("profile {:9}: RMS vs IHI {:.4f} (x reversed {:.4f}), best-fit scale of "
-                                  "IHI {:.3f}, bow crest {:.4f} at x/L {:.4f} (IHI {:.3f} at {:.3f})",
-                                  mode_name(mode), cmp.rms, cmp.rms_reversed, cmp.best_fit_scale, crest.y(),
+    summary.push_back(fmt::format("profile {:9}: RMS vs IHI {:.4f} (x reversed {:.4f}, IHI / 2 {:.4f}), "
+                                  "best-fit scale of IHI {:.3f}, bow crest {:.4f} at x/L {:.4f} (IHI {:.3f} "
+                                  "at {:.3f})",
+                                  mode_name(mode), cmp.rms, cmp.rms_reversed, cmp.rms_if_doubled,
+                                  cmp.best_fit_scale, crest.y(),
                                   crest.x(), ihi_crest.y(), ihi_crest.x()));
   }
-  summary_rows.push_back({"IHI_experiment", "", "", std::to_string(ihi.size()), "", "", "",
+  summary_rows.push_back({"IHI_experiment", "", "", std::to_string(ihi.size()), "", "", "", "",
                           num(ihi_crest.y(), 4), num(ihi_crest.x(), 4), ""});
   const std::string hull = "Hull: classic Wigley, L = 1 m, L/B = 10, B/T = 1.6, 40 x 8 panels on the half hull; "
                            "Fn 0.25; free-surface grid default options but points_per_wavelength " + num(ppw, 4);
@@ -588,12 +618,13 @@ std::vector<std::string> run_wigley_profile(const Plan& plan, const fs::path& fo
              "points_extrapolated of them lie beyond our outermost column centres, half a cell from the "
              "ends, and use linear extrapolation), in g zeta/U^2",
              "DIAGNOSTICS, not results: rms_if_x_reversed = the same RMS if the IHI x axis ran from the AP; "
-             "best_fit_scale = s minimising sum (ours - s IHI)^2 (about 1 if the IHI values are g zeta/U^2 "
+             "rms_if_IHI_were_2g_zeta_over_U2 = the same RMS against IHI / 2 (the data are NOT rescaled "
+             "anywhere else); best_fit_scale = s minimising sum (ours - s IHI)^2 (about 1 if the IHI values are g zeta/U^2 "
              "like ours, about 0.5 if they were 2 g zeta/U^2)",
              "bow crest: the maximum of the tabulated points within the forward 20 % of the hull "
              "(x_over_L_from_FP <= 0.2): height g zeta/U^2 and position x/L from the FP"},
             {"source", "points_per_wavelength", "rms_difference", "points", "points_extrapolated",
-             "rms_if_x_reversed", "best_fit_scale", "bow_crest_g_zeta_over_U2", "bow_crest_x_over_L_from_FP",
+             "rms_if_x_reversed", "rms_if_IHI_were_2g_zeta_over_U2", "best_fit_scale", "bow_crest_g_zeta_over_U2", "bow_crest_x_over_L_from_FP",
              "converged"},
             summary_rows);
   return summary;
@@ -609,19 +640,22 @@ struct LevelResult {
 real relative_change(real value, real previous) { return (value - previous) / value; }
 
 void add_level_row(std::vector<Row>& rows, std::vector<std::string>& summary, const std::string& name,
-                   int level, const GridLevel& grid, const Run& run, const LevelResult* previous) {
+                   int level, const GridLevel& grid, const Run& run,
+                   const std::optional<LevelResult>& previous) {
   const SteadySolution& s = run.s;
   const real L = s.problem.length_m;
   const LevelResult now{s.wave_resistance_coefficient, s.dynamic_sinkage_m(), s.dynamic_trim_rad()};
-  auto change = [&](real a, real b) { return previous ? num(relative_change(a, b), 4) : std::string(); };
+  auto change = [&](real LevelResult::*q) {
+    return previous ? num(relative_change(now.*q, *previous.*q), 4) : std::string();
+  };
   rows.push_back({name, std::to_string(level), num(grid.points_per_wavelength, 4),
+                  num(actual_points_per_wavelength(s), 4),
                   fmt::format("{}x{}", grid.length_panels, grid.girth_panels),
                   std::to_string(s.hull_mesh.mesh.panel_count()), std::to_string(s.grid.size()), num(now.cw),
                   num(now.sinkage_m), num(now.sinkage_m / L), num(now.trim_rad * 180 / pi), num(now.trim_rad),
                   std::to_string(s.history.size()), s.converged ? "true" : "false", num(run.seconds, 4),
-                  change(now.cw, previous ? previous->cw : 0),
-                  change(now.sinkage_m, previous ? previous->sinkage_m : 0),
-                  change(now.trim_rad, previous ? previous->trim_rad : 0), s.message});
+                  change(&LevelResult::cw), change(&LevelResult::sinkage_m), change(&LevelResult::trim_rad),
+                  s.message});
   summary.push_back(fmt::format("{} level {}: Cw {:.4e}, sinkage/L {:+.3e}, trim {:+.3e} rad, {} it., {}, "
                                 "{:.0f} s",
                                 name, level, now.cw, now.sinkage_m / L, now.trim_rad, s.history.size(),
@@ -638,11 +672,14 @@ void grid_convergence_sweep(std::vector<Row>& rows, std::vector<std::string>& su
     SteadyOptions options = base;
     options.mode = SteadyMode::nonlinear;
     options.grid.points_per_wavelength = levels[i].points_per_wavelength;
+    // The levels are set by points per wavelength alone: the default floor of 30 cells along
+    // the hull would give the two coarse levels the same free surface.
+    options.grid.cells_along_hull = 0;
     const Run run = solve(problem, options,
                           fmt::format("grid convergence {} level {} ({} ppw, hull {}x{})", name, i + 1,
                                       levels[i].points_per_wavelength, levels[i].length_panels,
                                       levels[i].girth_panels));
-    add_level_row(rows, summary, name, int(i + 1), levels[i], run, previous ? &*previous : nullptr);
+    add_level_row(rows, summary, name, int(i + 1), levels[i], run, previous);
     previous = LevelResult{run.s.wave_resistance_coefficient, run.s.dynamic_sinkage_m(),
                            run.s.dynamic_trim_rad()};
   }
@@ -666,7 +703,8 @@ std::vector<std::string> run_grid_convergence(const Plan& plan, const fs::path& 
                          s175.spec.steady);
   write_csv(folder / "grid_convergence.csv",
             {"Seakeep steady validation: grid convergence of the nonlinear solution (free sinkage and trim, "
-             "default SteadyOptions but points_per_wavelength), " + quick_note(plan),
+             "default SteadyOptions but points_per_wavelength, and no floor on the cells along the hull "
+             "(cells_along_hull 0, so that points_per_wavelength alone sets each level)), " + quick_note(plan),
              "wigley_fn030: classic Wigley, L = 1 m, L/B = 10, B/T = 1.6, Fn 0.30; mass rho * panel volume, CG "
              "over the centre of buoyancy; Cw reference area the exact wetted surface",
              "s175_fn0275: examples/s175.yaml (read_case_file, load_hull; its Fn, environment and CG); mass "
@@ -679,7 +717,7 @@ std::vector<std::string> run_grid_convergence(const Plan& plan, const fs::path& 
              "+ bow down; seconds = wall time of the solve",
              "*_change_vs_previous_level: (this level - previous level) / this level; the last level's "
              "values are the relative change between the two finest grids"},
-            {"case", "level", "points_per_wavelength", "hull_panels", "hull_panels_wetted", "free_surface_cells",
+            {"case", "level", "points_per_wavelength", "actual_points_per_wavelength", "hull_panels", "hull_panels_wetted", "free_surface_cells",
              "Cw", "sinkage_m", "sinkage_over_L", "trim_deg", "trim_rad", "iterations", "converged", "seconds",
              "Cw_change_vs_previous_level", "sinkage_change_vs_previous_level", "trim_change_vs_previous_level",
              "message"},
