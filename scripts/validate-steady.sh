@@ -6,9 +6,8 @@
 #     convergence on the Wigley and the S-175, and the S-175 at the paper's resolution;
 #   - CSV files into validation/results/steady/, figures into docs/figures/steady_*.png
 #     (matplotlib from Debian's /usr/bin/python3).
-# Takes about 10 minutes on a 2-core machine (measured 9 min, 13 min while other jobs ran;
-# the Wigley Cw sweep is two thirds of it, its nonlinear Fn 0.20 case at 7000 free-surface
-# cells alone almost 3 min).
+# Takes about 4-5 minutes on a 2-core machine (measured 4.2 min on an idle machine; the
+# Wigley Cw sweep is more than half of it, see validation/results/steady/run_times.csv).
 #
 # Usage: scripts/validate-steady.sh [--quick]
 #   --quick: coarse grids and few cases (about a minute), to try the program out.
@@ -27,6 +26,11 @@ if [[ "${1:-}" == "--quick" ]]; then
 elif [[ $# -gt 0 ]]; then
   echo "usage: $0 [--quick]" >&2
   exit 2
+fi
+
+# The figures need Debian's matplotlib (the python3 first on PATH may be another one).
+if ! /usr/bin/python3 -c 'import matplotlib' 2>/dev/null; then
+  apt-get update -qq && apt-get install -y -qq python3-matplotlib
 fi
 
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
