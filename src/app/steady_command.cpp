@@ -77,12 +77,23 @@ int run_steady(const SteadyArguments& arguments) {
   fmt::print(stderr, "seakeep: {} ({} hull panels and {} free-surface cells on the half)\n", s.message,
              s.hull_mesh.mesh.panel_count(), s.grid.size());
 
+  std::vector<std::string> findings;
+  if (s.wave_resistance_N < 0) {
+    findings.push_back(fmt::format(
+        "the wave resistance by pressure integration is negative ({:.4g} N): not physical. It is a "
+        "small difference of large pressure forces, and for full sterns potential-flow "
+        "stagnation spoils it (docs/validation.md sec. 4.8, docs/free-surface.md)",
+        s.wave_resistance_N));
+    fmt::print(stderr, "seakeep: warning: {}\n", findings.back());
+  }
+
   json summary;
   summary["seakeep_output"] = "steady";
   summary["case"] = spec.name;
   summary["hull"] = model.hull->description();
   summary["conventions"] = conventions_json();
   summary.update(steady_summary_json(s));
+  for (const std::string& f : findings) summary["warnings"].push_back(f);
 
   fmt::print("Seakeep steady flow: {}\n", spec.name);
   fmt::print("Fn {:.4f}, U {:.4f} m/s: R_w {:.5g} N, Cw {:.4e}, sinkage {:+.4f} m ({:+.5f} Lpp), "
