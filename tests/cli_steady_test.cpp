@@ -13,17 +13,13 @@
 namespace seakeep {
 namespace {
 
+using testing::quoted;
+using testing::read_all;
 using testing::run_seakeep;
 using testing::scratch_dir;
 using testing::source_dir;
 using testing::write_text;
 
-std::string quoted(const std::filesystem::path& p) { return fmt::format("'{}'", p.string()); }
-
-std::string read_all(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
 
 /// A classic Wigley case with the given speed and steady section.
 std::string wigley_case(double beam_m, const std::string& speed, const std::string& steady) {

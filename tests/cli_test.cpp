@@ -11,13 +11,12 @@
 namespace seakeep {
 namespace {
 
+using testing::quoted;
+using testing::read_all;
 using testing::run_seakeep;
 using testing::scratch_dir;
 using testing::source_dir;
 using testing::write_text;
-
-// GCC 12 warns falsely (-Wrestrict) on chains of std::string operator+; fmt avoids them.
-std::string quoted(const std::filesystem::path& p) { return fmt::format("'{}'", p.string()); }
 
 TEST(Cli, HydrostaticsOfTheS175Example) {
   const auto out = scratch_dir("cli-hydrostatics");

@@ -17,6 +17,7 @@
 #include "geometry/wigley_hull.hpp"
 #include "steady/steady_solver.hpp"
 #include "support/michell_integral.hpp"
+#include "support/thin_ship_grid.hpp"
 
 namespace seakeep {
 namespace {
@@ -46,11 +47,7 @@ TEST_P(ThinShip, WaveResistanceApproachesMichellsIntegral) {
 
   SteadyOptions options;
   options.mode = SteadyMode::linear;
-  options.grid.points_per_wavelength = ppw;
-  options.grid.transverse_growth = 1.1;
-  options.grid.side_lengths = 0.4;
-  options.grid.behind_lengths = 0.5;
-  options.grid.ahead_lengths = 0.3;
+  options.grid = testing::compact_thin_ship_grid(ppw);
   const SteadySolution s = solve_steady(p, options);
 
   const real michell = testing::michell_wave_resistance_coefficient(froude, beam / length, draft / length);

@@ -2,11 +2,6 @@
 
 namespace seakeep {
 
-std::array<real, 6> LinearisedFreeSurfaceCondition::hessian_weights() const {
-  return {second(0, 0), 2 * second(0, 1), 2 * second(0, 2),
-          second(1, 1), 2 * second(1, 2), second(2, 2)};
-}
-
 real LinearisedFreeSurfaceCondition::apply(const Vec3& gradient, const Mat3& hessian) const {
   return (second.array() * hessian.array()).sum() + first.dot(gradient);
 }

@@ -21,9 +21,6 @@ struct LinearisedFreeSurfaceCondition {
   Vec3 first = Vec3::Zero();
   real rhs = 0;
 
-  /// Weights on the Hessian components in the order xx, xy, xz, yy, yz, zz (the order
-  /// of InfluenceMatrices::hessian): off-diagonal terms count twice.
-  std::array<real, 6> hessian_weights() const;
   /// The condition applied to a source's gradient and Hessian at the point.
   real apply(const Vec3& gradient, const Mat3& hessian) const;
 };

@@ -76,8 +76,6 @@ real FreeSurfaceGrid::cell_width(int i, int j) const {
   return 0.5 * ((node(i, j + 1) - node(i, j)).y() + (node(i + 1, j + 1) - node(i + 1, j)).y());
 }
 
-real FreeSurfaceGrid::cell_area(int i, int j) const { return dx_ * cell_width(i, j); }
-
 std::vector<Vec3> FreeSurfaceGrid::collocation_points(const std::vector<real>& zeta) const {
   std::vector<Vec3> points(static_cast<size_t>(size()));
   for (int i = 0; i < nx_; ++i)

@@ -58,7 +58,6 @@ class FreeSurfaceGrid {
   /// Centre of cell (i, j) in the plane; i = -1 gives the source-only column behind.
   Vec2 centre(int i, int j) const;
   real cell_width(int i, int j) const;  ///< in y
-  real cell_area(int i, int j) const;
 
   /// Collocation points on the surface z = zeta (one value per cell).
   std::vector<Vec3> collocation_points(const std::vector<real>& zeta) const;

@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <random>
 #include <stdexcept>
 
@@ -33,6 +34,19 @@ CommandResult run_seakeep(const std::string& arguments) {
   const int status = pclose(pipe);
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return result;
+}
+
+std::string quoted(const std::filesystem::path& path) {
+  // Appended, not an operator+ chain: GCC 12 warns falsely (-Wrestrict) on those.
+  std::string text = "'";
+  text += path.string();
+  text += '\'';
+  return text;
+}
+
+std::string read_all(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 void write_text(const std::filesystem::path& path, const std::string& text) {

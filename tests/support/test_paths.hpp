@@ -17,6 +17,11 @@ struct CommandResult {
 /// Runs the seakeep executable with `arguments` (a shell-quoted string).
 CommandResult run_seakeep(const std::string& arguments);
 
+/// A path single-quoted for the shell command line of run_seakeep.
+std::string quoted(const std::filesystem::path& path);
+/// The whole file as text (empty if it cannot be read).
+std::string read_all(const std::filesystem::path& path);
+
 /// Writes `text` to `path`, creating folders.
 void write_text(const std::filesystem::path& path, const std::string& text);
 

@@ -32,6 +32,7 @@
 #include "io/hull_loader.hpp"
 #include "steady/steady_solver.hpp"
 #include "support/michell_integral.hpp"
+#include "support/thin_ship_grid.hpp"
 
 namespace {
 
@@ -365,12 +366,7 @@ std::vector<std::string> run_thin_ship(const Plan& plan, const fs::path& folder)
     for (const real ppw : sweep.points_per_wavelength) {
       SteadyOptions options;
       options.mode = SteadyMode::linear;
-      options.grid.points_per_wavelength = ppw;
-      // A compact domain, so the fine grids the divergent waves need stay affordable.
-      options.grid.transverse_growth = 1.1;
-      options.grid.side_lengths = 0.4;
-      options.grid.behind_lengths = 0.5;
-      options.grid.ahead_lengths = 0.3;
+      options.grid = testing::compact_thin_ship_grid(ppw);
       const Run r = solve(c.problem, options, fmt::format("thin ship Fn {:.2f}, {} points per wavelength",
                                                           sweep.froude, ppw));
       const real cw = r.s.wave_resistance_coefficient;
