@@ -46,7 +46,10 @@ seakeep_layer(geometry DEPENDS seakeep_core)
 seakeep_layer(kernels DEPENDS seakeep_geometry)
 seakeep_layer(bem DEPENDS seakeep_kernels ${LAPACKE_LIBRARY} ${LAPACK_LIBRARIES} ${BLAS_LIBRARIES})
 seakeep_layer(steady DEPENDS seakeep_bem)
-seakeep_layer(io DEPENDS seakeep_steady yaml-cpp nlohmann_json::nlohmann_json)
+seakeep_layer(seakeeping DEPENDS seakeep_steady)
+seakeep_layer(motions DEPENDS seakeep_seakeeping)
+
+seakeep_layer(io DEPENDS seakeep_motions yaml-cpp nlohmann_json::nlohmann_json)
 
 add_library(seakeep INTERFACE)
 target_link_libraries(seakeep INTERFACE seakeep_io ${LAPACK_LIBRARIES} ${BLAS_LIBRARIES})

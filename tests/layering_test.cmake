@@ -1,6 +1,7 @@
 # Fails if a source file includes a header from a layer above its own.
-# Order, lowest first: core, geometry, kernels, bem, steady, io, app.
-set(layers core geometry kernels bem steady io app)
+# Order, lowest first: core, geometry, kernels, bem, steady, seakeeping, motions, io,
+# app.
+set(layers core geometry kernels bem steady seakeeping motions io app)
 set(failures "")
 foreach(layer ${layers})
   list(FIND layers ${layer} level)

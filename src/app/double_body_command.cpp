@@ -7,7 +7,7 @@
 #include <chrono>
 #include <nlohmann/json.hpp>
 
-#include "app/case_model.hpp"
+#include "io/case_model.hpp"
 #include "app/commands.hpp"
 #include "app/json_values.hpp"
 #include "bem/double_body.hpp"

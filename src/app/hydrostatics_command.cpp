@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <variant>
 
-#include "app/case_model.hpp"
+#include "io/case_model.hpp"
 #include "app/commands.hpp"
 #include "app/json_values.hpp"
 #include "core/errors.hpp"

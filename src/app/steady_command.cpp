@@ -4,7 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/case_model.hpp"
+#include "io/case_model.hpp"
 #include "app/commands.hpp"
 #include "app/json_values.hpp"
 #include "core/errors.hpp"
@@ -49,20 +49,8 @@ int run_steady(const SteadyArguments& arguments) {
   const CaseModel model = build_case_model(spec);
   const SteadyOptions options = options_from(spec, arguments);
 
-  const Equilibrium rest = find_equilibrium(*model.hull, spec.hull_mesh, model.rho(), model.g(),
-                                            model.mass.mass_kg, model.mass.centre_of_gravity_m);
-  if (!rest.converged) throw ConvergenceError("the floating position at rest was not found");
-  SteadyProblem problem;
-  problem.hull = model.hull.get();
-  problem.hull_mesh = spec.hull_mesh;
-  problem.length_m = model.length_m();
-  problem.speed_m_s = speed;
-  problem.rho = model.rho();
-  problem.g = model.g();
-  problem.mass_kg = model.mass.mass_kg;
-  problem.centre_of_gravity_body_m = model.mass.centre_of_gravity_m;
-  problem.static_attitude = rest.attitude;
-  problem.reference_wetted_surface_m2 = rest.hydrostatics.wetted_surface_m2;
+  const Equilibrium rest = floating_position_at_rest(model);
+  const SteadyProblem problem = steady_problem_for(model, rest);
 
   fmt::print(stderr, "seakeep: steady flow, {} mode, {}, Fn {:.4f} (U {:.4f} m/s), Kelvin wavelength {:.4g} m\n",
              options.mode == SteadyMode::nonlinear ? "nonlinear" : "linear",

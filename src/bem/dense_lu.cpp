@@ -25,4 +25,27 @@ DenseVector DenseLu::solve(const DenseVector& rhs) const {
   return x;
 }
 
+ComplexDenseLu::ComplexDenseLu(ComplexMatrix matrix) : factors_(std::move(matrix)) {
+  if (factors_.rows() != factors_.cols())
+    throw std::invalid_argument("ComplexDenseLu: matrix not square");
+  const int n = int(factors_.rows());
+  pivots_.resize(size_t(n));
+  // std::complex<double> has the layout of LAPACK's double complex.
+  const int info = LAPACKE_zgetrf(LAPACK_COL_MAJOR, n, n,
+                                  reinterpret_cast<lapack_complex_double*>(factors_.data()), n,
+                                  pivots_.data());
+  if (info > 0)
+    throw std::runtime_error(fmt::format("complex LU factorisation: the matrix is singular (pivot {})", info));
+  if (info < 0) throw std::runtime_error(fmt::format("complex LU factorisation: bad argument {}", -info));
+}
+
+ComplexMatrix ComplexDenseLu::solve(const ComplexMatrix& rhs) const {
+  ComplexMatrix x = rhs;
+  const int n = int(factors_.rows());
+  LAPACKE_zgetrs(LAPACK_COL_MAJOR, 'N', n, int(x.cols()),
+                 reinterpret_cast<const lapack_complex_double*>(factors_.data()), n, pivots_.data(),
+                 reinterpret_cast<lapack_complex_double*>(x.data()), n);
+  return x;
+}
+
 }  // namespace seakeep

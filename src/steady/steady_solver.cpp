@@ -183,9 +183,7 @@ real max_abs(const std::vector<real>& v) {
 
 real kelvin_wavelength(real speed_m_s, real g) { return 2 * pi * speed_m_s * speed_m_s / g; }
 
-namespace {
-
-FreeSurfaceGrid grid_for(const SteadyProblem& problem, const SteadyOptions& options) {
+FreeSurfaceGrid free_surface_grid_for(const SteadyProblem& problem, const SteadyOptions& options) {
   const HullMesh at_rest = problem.hull->mesh(problem.static_attitude, Waterline{}, problem.hull_mesh);
   const std::vector<Vec2> waterline = waterline_in_plane(at_rest);
   if (waterline.size() < 2)
@@ -194,6 +192,8 @@ FreeSurfaceGrid grid_for(const SteadyProblem& problem, const SteadyOptions& opti
   return FreeSurfaceGrid(problem.length_m, waterline.front().x(), waterline.back().x(),
                          kelvin_wavelength(problem.speed_m_s, problem.g), options.grid);
 }
+
+namespace {
 
 void check_arguments(const SteadyProblem& problem) {
   if (!(problem.speed_m_s > 0))
@@ -206,7 +206,7 @@ void check_arguments(const SteadyProblem& problem) {
 
 std::vector<std::string> check_steady_problem(const SteadyProblem& problem, const SteadyOptions& options) {
   check_arguments(problem);
-  return grid_for(problem, options).check(kelvin_wavelength(problem.speed_m_s, problem.g));
+  return free_surface_grid_for(problem, options).check(kelvin_wavelength(problem.speed_m_s, problem.g));
 }
 
 real SteadySolution::froude() const {
@@ -225,7 +225,7 @@ SteadySolution solve_steady(const SteadyProblem& problem, const SteadyOptions& o
   SteadySolution result;
   result.problem = problem;
   result.options = options;
-  FreeSurfaceGrid grid = grid_for(problem, options);
+  FreeSurfaceGrid grid = free_surface_grid_for(problem, options);
   result.warnings = grid.check(wavelength);
 
   std::vector<real> zeta(size_t(grid.size()), 0.0);

@@ -102,6 +102,10 @@ SteadySolution solve_steady(const SteadyProblem& problem, const SteadyOptions& o
 /// 1 %). Findings are warnings; solve_steady repeats them in its result.
 std::vector<std::string> check_steady_problem(const SteadyProblem& problem, const SteadyOptions& options);
 
+/// The free-surface grid the solver starts from: at the static floating position, inner
+/// edge on the calm waterline, spacing from the Kelvin wavelength and `options.grid`.
+FreeSurfaceGrid free_surface_grid_for(const SteadyProblem& problem, const SteadyOptions& options);
+
 /// 2 pi U^2 / g.
 real kelvin_wavelength(real speed_m_s, real g);
 

@@ -1,4 +1,4 @@
-#include "app/case_model.hpp"
+#include "io/case_model.hpp"
 
 #include "io/hull_loader.hpp"
 
@@ -29,6 +29,28 @@ CaseModel build_case_model(const CaseFile& spec) {
     model.mass = MassProperties::from_radii_of_gyration(mass, loading.centre_of_gravity_m, radii);
   }
   return model;
+}
+
+Equilibrium floating_position_at_rest(const CaseModel& model) {
+  const Equilibrium rest = find_equilibrium(*model.hull, model.spec.hull_mesh, model.rho(), model.g(),
+                                            model.mass.mass_kg, model.mass.centre_of_gravity_m);
+  if (!rest.converged) throw ConvergenceError("the floating position at rest was not found");
+  return rest;
+}
+
+SteadyProblem steady_problem_for(const CaseModel& model, const Equilibrium& rest) {
+  SteadyProblem problem;
+  problem.hull = model.hull.get();
+  problem.hull_mesh = model.spec.hull_mesh;
+  problem.length_m = model.length_m();
+  problem.speed_m_s = model.spec.speed_m_s();
+  problem.rho = model.rho();
+  problem.g = model.g();
+  problem.mass_kg = model.mass.mass_kg;
+  problem.centre_of_gravity_body_m = model.mass.centre_of_gravity_m;
+  problem.static_attitude = rest.attitude;
+  problem.reference_wetted_surface_m2 = rest.hydrostatics.wetted_surface_m2;
+  return problem;
 }
 
 }  // namespace seakeep

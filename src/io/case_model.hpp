@@ -6,7 +6,9 @@
 #include "geometry/hull.hpp"
 #include "geometry/hydrostatics.hpp"
 #include "geometry/mass_properties.hpp"
+#include "geometry/equilibrium.hpp"
 #include "io/case_file.hpp"
+#include "steady/steady_solver.hpp"
 
 namespace seakeep {
 
@@ -23,5 +25,11 @@ struct CaseModel {
 
 /// Reads the hull, meshes it at the reference draft and resolves the loading.
 CaseModel build_case_model(const CaseFile& spec);
+
+/// The floating position at rest in calm water (throws ConvergenceError if not found).
+Equilibrium floating_position_at_rest(const CaseModel& model);
+
+/// The steady problem of the case at its speed, starting from the position at rest.
+SteadyProblem steady_problem_for(const CaseModel& model, const Equilibrium& rest);
 
 }  // namespace seakeep

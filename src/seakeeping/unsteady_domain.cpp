@@ -1,0 +1,164 @@
+#include "seakeeping/unsteady_domain.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "kernels/source_sets.hpp"
+#include "steady/free_surface_condition.hpp"
+
+namespace seakeep {
+namespace {
+
+/// -int p0 n dS and -int p0 (x cross n) dS over both sides, p0 one value per panel of the
+/// y >= 0 half (a y-even field).
+void integrate_steady_pressure(UnsteadyDomain& d) {
+  d.steady_force_N.setZero();
+  d.steady_moment_N_m.setZero();
+  for (Index i = 0; i < d.hull.panel_count(); ++i) {
+    const Vec3& c = d.hull.centroids()[size_t(i)];
+    const Vec3 f = -d.hull_flow[size_t(i)].pressure_Pa * d.hull.areas()[size_t(i)] * d.hull.normals()[size_t(i)];
+    d.steady_force_N += f;
+    d.steady_moment_N_m += c.cross(f);
+    if (d.half_domain) {
+      const Vec3 fm(f.x(), -f.y(), f.z()), cm(c.x(), -c.y(), c.z());
+      d.steady_force_N += fm;
+      d.steady_moment_N_m += cm.cross(fm);
+    }
+  }
+}
+
+Mat3 mirror_tensor(const Mat3& h) {
+  const Mat3 s = Vec3(1, -1, 1).asDiagonal();
+  return s * h * s;
+}
+Vec3 mirror(const Vec3& v) { return {v.x(), -v.y(), v.z()}; }
+
+}  // namespace
+
+UnsteadyDomain classical_domain(const SteadyProblem& problem, const SteadyOptions& options) {
+  if (!(problem.speed_m_s >= 0))
+    throw std::invalid_argument(fmt::format("unsteady problem: the speed must be >= 0, got {} m/s",
+                                            problem.speed_m_s));
+  if (!problem.hull) throw std::invalid_argument("unsteady problem: no hull");
+  UnsteadyDomain d;
+  d.description = "classical: uniform flow Phi = -U x, flat surface z = 0, calm waterline";
+  d.speed_m_s = problem.speed_m_s;
+  d.g = problem.g;
+  d.rho = problem.rho;
+  d.attitude = problem.static_attitude;
+  d.hull = wetted_part(problem.hull->mesh(problem.static_attitude, Waterline{}, problem.hull_mesh).mesh);
+  const PanelSources panels(d.hull, ImageSystem::symmetric_in_y());
+  const std::vector<Vec3> points = panels.collocation_points();
+  for (const Vec3& p : points)
+    d.hull_flow.push_back({Vec3(-problem.speed_m_s, 0, 0), Mat3::Zero(), -problem.rho * problem.g * p.z()});
+  // At zero speed the grid is sized as at a speed whose Kelvin wave the grid resolves;
+  // the caller (the run) gives the spacing its frequencies need through `options`.
+  d.grid = free_surface_grid_for(problem, options);
+  const std::vector<real> flat(size_t(d.grid.size()), 0.0);
+  d.surface_points = d.grid.collocation_points(flat);
+  d.source_points = d.grid.source_points(flat);
+  d.surface_flow.assign(d.surface_points.size(), FreeSurfaceBaseFlow{Vec3(-problem.speed_m_s, 0, 0), Mat3::Zero(), 0});
+  d.surface_spacing_m = d.grid.spacing_m();
+  integrate_steady_pressure(d);
+  return d;
+}
+
+UnsteadyDomain steady_domain(const SteadySolution& steady, real hull_offset_fraction) {
+  if (!steady.flow) throw std::invalid_argument("unsteady problem: the steady solution has no flow");
+  const SteadyFlow& flow = *steady.flow;
+  const SteadyProblem& problem = steady.problem;
+  UnsteadyDomain d;
+  d.description = steady.options.free_attitude
+                      ? "full: linearised about the nonlinear steady flow, free sinkage and trim"
+                      : "fixed attitude: nonlinear steady flow, sinkage and trim suppressed";
+  d.speed_m_s = problem.speed_m_s;
+  d.g = problem.g;
+  d.rho = problem.rho;
+  d.attitude = steady.attitude;
+  d.hull = steady.hull_mesh.mesh;
+  const PanelSources panels(d.hull, ImageSystem::symmetric_in_y());
+  const std::vector<Vec3> points = panels.collocation_points();
+  if (points.size() != steady.hull_velocity.size())
+    throw std::logic_error("unsteady problem: steady hull data do not match its mesh");
+
+  std::vector<Vec3> off_surface;
+  for (size_t i = 0; i < points.size(); ++i)
+    off_surface.push_back(points[i] + hull_offset_fraction * std::sqrt(d.hull.areas()[i]) * d.hull.normals()[i]);
+  const std::vector<Influence> hull_values = flow.evaluate(off_surface, {false, false, true, false});
+  for (size_t i = 0; i < points.size(); ++i)
+    d.hull_flow.push_back({steady.hull_velocity[i], hull_values[i].hessian, steady.hull_pressure_Pa[i]});
+
+  // The aft-body cap on the x-derivatives (method.md sec. 4.4).
+  real x_fore = -1e300;
+  for (const Vec3& p : points) x_fore = std::max(x_fore, p.x());
+  const real x_cap = x_fore - 0.8 * problem.length_m, band = 0.03 * problem.length_m;
+  Vec3 cap = Vec3::Zero();
+  for (size_t i = 0; i < points.size(); ++i)
+    if (std::abs(points[i].x() - x_cap) <= band)
+      for (int k = 0; k < 3; ++k) cap[k] = std::max(cap[k], std::abs(d.hull_flow[i].hessian(0, k)));
+  for (size_t i = 0; i < points.size(); ++i) {
+    if (points[i].x() >= x_cap) continue;
+    Mat3& h = d.hull_flow[i].hessian;
+    for (int k = 0; k < 3; ++k) {
+      h(0, k) = std::clamp(h(0, k), -cap[k], cap[k]);
+      h(k, 0) = h(0, k);
+    }
+  }
+
+  d.grid = steady.grid;
+  d.surface_points = d.grid.collocation_points(steady.elevation_m);
+  d.source_points = d.grid.source_points(steady.elevation_m);
+  d.surface_spacing_m = d.grid.spacing_m();
+  const std::vector<Influence> surface_values = flow.evaluate(d.surface_points, {false, true, true, true});
+  const real g = problem.g;
+  for (const Influence& f : surface_values) {
+    FreeSurfaceBaseFlow b;
+    b.velocity = f.gradient;
+    b.hessian = f.hessian;
+    // d/dz (V . H V + g V_z) = 2 (H e_z) . (H V) + V_i T_ijz V_j + g H_zz.
+    const Vec3 a = f.hessian * f.gradient;
+    real vtv = 0;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) vtv += f.gradient[i] * f.third[size_t(third_index(i, j, 2))] * f.gradient[j];
+    const real d_dz = 2 * f.hessian.col(2).dot(a) + vtv + g * f.hessian(2, 2);
+    b.b = steady_b_coefficient(d_dz, f.gradient, f.hessian, g);
+    d.surface_flow.push_back(b);
+  }
+  integrate_steady_pressure(d);
+  return d;
+}
+
+UnsteadyDomain whole_domain(const UnsteadyDomain& half) {
+  if (!half.half_domain) return half;
+  UnsteadyDomain d = half;
+  d.half_domain = false;
+  std::vector<std::array<Vec3, 4>> polygons;
+  for (Index i = 0; i < half.hull.panel_count(); ++i) {
+    std::array<Vec3, 4> p;
+    for (int c = 0; c < 4; ++c) p[size_t(c)] = half.hull.vertex(i, c);
+    polygons.push_back(p);
+  }
+  for (Index i = 0; i < half.hull.panel_count(); ++i) {
+    // Mirrored and reversed, so the normal still points into the fluid.
+    std::array<Vec3, 4> p;
+    for (int c = 0; c < 4; ++c) p[size_t(c)] = mirror(half.hull.vertex(i, 3 - c));
+    polygons.push_back(p);
+  }
+  d.hull = panel_mesh_from_polygons(polygons, Symmetry::none);
+  if (d.hull.panel_count() != 2 * half.hull.panel_count())
+    throw std::logic_error("whole_domain: mirrored hull lost panels");
+  for (const HullBaseFlow& f : half.hull_flow)
+    d.hull_flow.push_back({mirror(f.velocity), mirror_tensor(f.hessian), f.pressure_Pa});
+  for (size_t i = 0; i < half.surface_points.size(); ++i) {
+    d.surface_points.push_back(mirror(half.surface_points[i]));
+    d.source_points.push_back(mirror(half.source_points[i]));
+    const FreeSurfaceBaseFlow& f = half.surface_flow[i];
+    d.surface_flow.push_back({mirror(f.velocity), mirror_tensor(f.hessian), f.b});
+  }
+  return d;
+}
+
+}  // namespace seakeep

@@ -1,0 +1,61 @@
+#pragma once
+// The geometry and the base flow of the unsteady problem at one speed: the steady wetted
+// hull and the free-surface grid on the steady wave surface (method.md sec. 4), with the
+// steady flow sampled where the unsteady conditions need it.
+#include <string>
+#include <vector>
+
+#include "geometry/attitude.hpp"
+#include "geometry/panel_mesh.hpp"
+#include "seakeeping/unsteady_free_surface_condition.hpp"
+#include "steady/free_surface_grid.hpp"
+#include "steady/steady_solver.hpp"
+
+namespace seakeep {
+
+/// The steady flow at a hull collocation point: velocity, Hessian of Phi (for the
+/// m-terms) and the steady pressure.
+struct HullBaseFlow {
+  Vec3 velocity = Vec3::Zero();
+  Mat3 hessian = Mat3::Zero();
+  real pressure_Pa = 0;  ///< p0 = rho (U^2/2 - |grad Phi|^2/2 - g z)
+};
+
+/// Everything the unsteady operators need at one speed. On the y >= 0 half
+/// (`half_domain`, solved with image sources in y) or on the whole domain.
+struct UnsteadyDomain {
+  std::string description;         ///< "classical (uniform flow, z = 0)", ...
+  real speed_m_s = 0;
+  real g = 9.81;
+  real rho = 1025;
+  bool half_domain = true;
+  Attitude attitude;               ///< the steady floating position
+  PanelMesh hull;                  ///< wetted panels, earth frame
+  std::vector<HullBaseFlow> hull_flow;   ///< one per hull panel
+  std::vector<Vec3> surface_points;      ///< collocation points on the steady surface
+  std::vector<Vec3> source_points;       ///< raised, staggered point sources
+  std::vector<FreeSurfaceBaseFlow> surface_flow;  ///< one per collocation point
+  real surface_spacing_m = 0;      ///< along x
+  FreeSurfaceGrid grid;            ///< the half grid (kept for outputs)
+  Vec3 steady_force_N = Vec3::Zero();   ///< -int p0 n dS over the whole hull
+  Vec3 steady_moment_N_m = Vec3::Zero();  ///< -int p0 (x cross n) dS, about the origin
+};
+
+/// The classical variant (method.md sec. 6): Phi = -U x, flat surface z = 0, the hull at
+/// its static floating position to the calm waterline. The grid is the one the steady
+/// solver would build for this problem (the same cells as the full variant's).
+UnsteadyDomain classical_domain(const SteadyProblem& problem, const SteadyOptions& options);
+
+/// Linearised about a converged steady solution: its wetted hull and attitude, its grid
+/// on the final wave surface, Phi and derivatives from its flow. The hull Hessian (the
+/// m-terms) is taken `hull_offset_fraction` of the panel's size off the panel into the
+/// fluid, where the panels' own near field is smooth, and in the aft body its
+/// x-derivatives are capped at their largest value at 80 % Lpp from the bow (method.md
+/// sec. 4.4: the components H_xx, H_xy, H_xz, clipped in magnitude, sign kept).
+UnsteadyDomain steady_domain(const SteadySolution& steady, real hull_offset_fraction = 0.25);
+
+/// The same problem on the whole domain: hull, grid and base flow mirrored in y. For the
+/// check that the symmetric split changes nothing.
+UnsteadyDomain whole_domain(const UnsteadyDomain& half);
+
+}  // namespace seakeep

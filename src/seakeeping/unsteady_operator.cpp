@@ -1,0 +1,77 @@
+#include "seakeeping/unsteady_operator.hpp"
+
+namespace seakeep {
+
+std::size_t unsteady_operator_bytes(const UnsteadyDomain& domain) {
+  const std::size_t n = std::size_t(domain.hull.panel_count()) + domain.surface_points.size();
+  return 6 * n * n * sizeof(real);
+}
+
+UnsteadyOperator assemble_unsteady_operator(const UnsteadyDomain& domain, ImageSystem images) {
+  UnsteadyOperator op;
+  op.images = images;
+  const PanelSources hull(domain.hull, images);
+  const PointSources surface(domain.source_points, images);
+  op.hull_count = hull.size();
+  op.surface_count = surface.size();
+  op.hull_points = hull.collocation_points();
+  op.hull_normals = hull.collocation_normals();
+  for (const FreeSurfaceBaseFlow& f : domain.surface_flow)
+    op.conditions.push_back(unsteady_free_surface_condition(f, domain.g));
+
+  const Index nh = op.hull_count, nf = op.surface_count, n = nh + nf;
+  for (DenseMatrix* m : {&op.l0_t, &op.l1_t, &op.l2_t}) {
+    m->resize(n, nf);
+    detail::advise_huge_pages(*m);
+  }
+  for (DenseMatrix* m : {&op.hull_normal_t, &op.hull_potential_t, &op.hull_convective_t}) {
+    m->resize(n, nh);
+    detail::advise_huge_pages(*m);
+  }
+
+  const DerivativeSet up_to_hessian{true, true, true, false};
+#pragma omp parallel for schedule(dynamic, 8)
+  for (long i = 0; i < long(nf); ++i) {
+    const Vec3& x = domain.surface_points[size_t(i)];
+    const UnsteadyFreeSurfaceCondition& c = op.conditions[size_t(i)];
+    auto store = [&](Index column, const Influence& f) {
+      const auto parts = c.parts(f.potential, f.gradient, f.hessian);
+      op.l0_t(column, i) = parts[0];
+      op.l1_t(column, i) = parts[1];
+      op.l2_t(column, i) = parts[2];
+    };
+    for (Index j = 0; j < nh; ++j) store(j, hull.influence(j, x, up_to_hessian, false));
+    for (Index j = 0; j < nf; ++j) store(nh + j, surface.influence(j, x, up_to_hessian, false));
+  }
+
+  const DerivativeSet up_to_gradient{true, true, false, false};
+#pragma omp parallel for schedule(dynamic, 8)
+  for (long i = 0; i < long(nh); ++i) {
+    const Vec3& x = op.hull_points[size_t(i)];
+    const Vec3& normal = op.hull_normals[size_t(i)];
+    const Vec3& v = domain.hull_flow[size_t(i)].velocity;
+    auto store = [&](Index column, const Influence& f) {
+      op.hull_normal_t(column, i) = f.gradient.dot(normal);
+      op.hull_potential_t(column, i) = f.potential;
+      op.hull_convective_t(column, i) = f.gradient.dot(v);
+    };
+    for (Index j = 0; j < nh; ++j) store(j, hull.influence(j, x, up_to_gradient, j == Index(i)));
+    for (Index j = 0; j < nf; ++j) store(nh + j, surface.influence(j, x, up_to_gradient, false));
+  }
+  return op;
+}
+
+ComplexMatrix UnsteadyOperator::system(real omega_e) const {
+  const Index nh = hull_count, n = size();
+  ComplexMatrix a(n, n);
+  a.topRows(nh) = hull_normal_t.transpose().cast<complex>();
+  const real omega2 = omega_e * omega_e;
+  // A transpose: one side is strided whichever way round; O(N^2), small next to the LU.
+#pragma omp parallel for
+  for (Index r = 0; r < surface_count; ++r)
+    for (Index j = 0; j < n; ++j)
+      a(nh + r, j) = complex(l0_t(j, r) - omega2 * l2_t(j, r), omega_e * l1_t(j, r));
+  return a;
+}
+
+}  // namespace seakeep

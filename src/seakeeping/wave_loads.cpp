@@ -1,0 +1,174 @@
+#include "seakeeping/wave_loads.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+namespace seakeep {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+real seconds_since(Clock::time_point start) {
+  return std::chrono::duration<real>(Clock::now() - start).count();
+}
+
+Vec6 generalised_normal(const Vec3& x, const Vec3& n) {
+  Vec6 g;
+  g << n, x.cross(n);
+  return g;
+}
+
+Vec3 mirrored_y(const Vec3& v) { return {v.x(), -v.y(), v.z()}; }
+
+/// One symmetry class: which modes it carries and which part of the wave.
+struct SymmetryClass {
+  const UnsteadyOperator* op = nullptr;
+  std::vector<int> modes;
+  IncidentWave::Part part = IncidentWave::Part::full;
+  int parity = 0;  ///< +1 / -1: the mirror half's pressure; 0: whole domain, no mirror
+};
+
+/// The m-terms of method.md sec. 4.4: (m1, m2, m3) = -H n, (m4, m5, m6) = -(n x V + x x H n).
+Vec6 m_terms(const Vec3& x, const Vec3& n, const HullBaseFlow& base) {
+  const Vec3 hn = base.hessian * n;
+  Vec6 m;
+  m << -hn, -(n.cross(base.velocity) + x.cross(hn));
+  return m;
+}
+
+}  // namespace
+
+real encounter_tau(real omega_e, real speed_m_s, real g) { return omega_e * speed_m_s / g; }
+
+WaveLoadSolver::WaveLoadSolver(const UnsteadyDomain& domain, bool antisymmetric, Vec3 propeller_m)
+    : domain_(domain), propeller_m_(std::move(propeller_m)) {
+  for (Index i = 0; i < domain_.hull.panel_count(); ++i) wetted_surface_m2_ += domain_.hull.areas()[size_t(i)];
+  if (domain_.half_domain) {
+    wetted_surface_m2_ *= 2;
+    symmetric_ = assemble_unsteady_operator(domain_, ImageSystem::symmetric_in_y());
+    if (antisymmetric) antisymmetric_ = assemble_unsteady_operator(domain_, ImageSystem::antisymmetric_in_y());
+  } else {
+    symmetric_ = assemble_unsteady_operator(domain_, ImageSystem::none());
+  }
+}
+
+WaveLoads WaveLoadSolver::solve(const IncidentWave& wave) const {
+  const UnsteadyDomain& d = domain_;
+  const real U = d.speed_m_s, rho = d.rho;
+  WaveLoads out;
+  out.wave = wave;
+  out.speed_m_s = U;
+  out.omega_e = wave.encounter_frequency(U);
+  out.tau = encounter_tau(out.omega_e, U, d.g);
+  const real omega_e = out.omega_e;
+  const complex i(0, 1);
+  if (!(omega_e > 0)) throw std::invalid_argument("wave loads: the encounter frequency must be > 0");
+
+  const real mu = wave.heading_rad;
+  const bool oblique = std::abs(std::sin(mu)) > 1e-9;
+  std::vector<SymmetryClass> classes;
+  if (!d.half_domain) {
+    classes.push_back({&symmetric_, {0, 1, 2, 3, 4, 5}, IncidentWave::Part::full, 0});
+  } else {
+    classes.push_back({&symmetric_, {0, 2, 4}, IncidentWave::Part::even_in_y, +1});
+    if (oblique) {
+      if (!antisymmetric_)
+        throw std::logic_error("wave loads: an oblique heading needs the antisymmetric operator");
+      classes.push_back({&*antisymmetric_, {1, 3, 5}, IncidentWave::Part::odd_in_y, -1});
+    }
+  }
+  out.antisymmetric_solved = !d.half_domain || oblique;
+
+  const Index nh = d.hull.panel_count();
+  const std::vector<real>& area = d.hull.areas();
+
+  // The incident wave's own pressure and orbital velocity over the whole hull.
+  auto t = Clock::now();
+  for (Index k = 0; k < nh; ++k) {
+    const Vec3& x = symmetric_.hull_points[size_t(k)];
+    const Vec3& n = symmetric_.hull_normals[size_t(k)];
+    const Vec3& v = d.hull_flow[size_t(k)].velocity;
+    auto add = [&](const Vec3& xp, const Vec3& np, const Vec3& vp) {
+      const complex p = -rho * (i * omega_e * wave.potential(xp) + vp.cast<complex>().dot(wave.gradient(xp)));
+      out.incident_force += (-p * area[size_t(k)]) * generalised_normal(xp, np).cast<complex>();
+      out.orbital_velocity += wave.gradient(xp).x() * area[size_t(k)];
+    };
+    add(x, n, v);
+    if (d.half_domain) add(mirrored_y(x), mirrored_y(n), mirrored_y(v));
+  }
+  out.orbital_velocity /= wetted_surface_m2_;
+  out.propeller_inflow = wave.gradient(propeller_m_).x();
+  out.timings.forces_s += seconds_since(t);
+
+  for (const SymmetryClass& c : classes) {
+    const UnsteadyOperator& op = *c.op;
+    t = Clock::now();
+    ComplexMatrix a = op.system(omega_e);
+    out.timings.combine_s += seconds_since(t);
+
+    t = Clock::now();
+    const ComplexDenseLu lu(std::move(a));
+    out.timings.factor_s += seconds_since(t);
+
+    t = Clock::now();
+    const Index columns = Index(c.modes.size()) + 1;  // radiation modes, then diffraction
+    ComplexMatrix rhs = ComplexMatrix::Zero(op.size(), columns);
+    for (Index k = 0; k < nh; ++k) {
+      const Vec3& x = op.hull_points[size_t(k)];
+      const Vec3& n = op.hull_normals[size_t(k)];
+      const Vec6 normal = generalised_normal(x, n);
+      const Vec6 m = m_terms(x, n, d.hull_flow[size_t(k)]);
+      for (size_t j = 0; j < c.modes.size(); ++j) {
+        const int mode = c.modes[j];
+        rhs(k, Index(j)) = i * omega_e * normal[mode] + m[mode];
+      }
+      rhs(k, columns - 1) = -n.cast<complex>().dot(wave.gradient(x, c.part));
+    }
+    for (Index r = 0; r < op.surface_count; ++r) {
+      const Vec3& x = d.surface_points[size_t(r)];
+      rhs(nh + r, columns - 1) = -op.conditions[size_t(r)].apply(
+          omega_e, wave.potential(x, c.part), wave.gradient(x, c.part), wave.hessian(x, c.part));
+    }
+    const ComplexMatrix strengths = lu.solve(rhs);
+    out.timings.solve_s += seconds_since(t);
+
+    t = Clock::now();
+    // Pressure at the hull points, -rho (i omega_e phi + V . grad phi), per column.
+    const ComplexMatrix potential = op.hull_potential_t.transpose().cast<complex>() * strengths;
+    const ComplexMatrix convective = op.hull_convective_t.transpose().cast<complex>() * strengths;
+    const ComplexMatrix pressure = -rho * (i * omega_e * potential + convective);
+    for (Index col = 0; col < columns; ++col) {
+      Vec6c force = Vec6c::Zero();
+      for (Index k = 0; k < nh; ++k) {
+        const Vec3& x = op.hull_points[size_t(k)];
+        const Vec3& n = op.hull_normals[size_t(k)];
+        const complex p = pressure(k, col);
+        force += (-p * area[size_t(k)]) * generalised_normal(x, n).cast<complex>();
+        if (c.parity != 0)
+          force += (-real(c.parity) * p * area[size_t(k)]) *
+                   generalised_normal(mirrored_y(x), mirrored_y(n)).cast<complex>();
+      }
+      if (col < columns - 1)
+        out.radiation_force.col(c.modes[size_t(col)]) = force;
+      else
+        out.diffraction_force += force;
+    }
+    // The diffracted wave's x-velocity at the propeller (on y = 0 only the y-even part).
+    if (c.parity >= 0) {
+      const PanelSources hull(d.hull, op.images);
+      const PointSources surface(d.source_points, op.images);
+      const DerivativeSet gradient_only{false, true, false, false};
+      complex u = 0;
+      for (Index j = 0; j < nh; ++j)
+        u += strengths(j, columns - 1) * hull.influence(j, propeller_m_, gradient_only, false).gradient.x();
+      for (Index j = 0; j < op.surface_count; ++j)
+        u += strengths(nh + j, columns - 1) *
+             surface.influence(j, propeller_m_, gradient_only, false).gradient.x();
+      out.propeller_inflow += u;
+    }
+    out.timings.forces_s += seconds_since(t);
+  }
+  return out;
+}
+
+}  // namespace seakeep

@@ -1,0 +1,66 @@
+#pragma once
+// Radiation and diffraction at one wave frequency and heading: the unit radiation
+// potentials and the diffraction potential on the steady hull and surface, and the forces
+// their pressure exerts (method.md sec. 4.4-4.6). Motions are the next layer's business.
+#include <optional>
+
+#include "seakeeping/incident_wave.hpp"
+#include "seakeeping/unsteady_operator.hpp"
+
+namespace seakeep {
+
+using Vec6c = Eigen::Matrix<complex, 6, 1>;
+using Mat6c = Eigen::Matrix<complex, 6, 6>;
+
+/// Where each part of one frequency's time went, in seconds.
+struct WaveLoadTimings {
+  real combine_s = 0, factor_s = 0, solve_s = 0, forces_s = 0;
+  real total_s() const { return combine_s + factor_s + solve_s + forces_s; }
+};
+
+/// Hydrodynamic forces on the whole hull about the earth-frame origin, complex amplitudes
+/// with time factor exp(+i omega_e t); modes surge, sway, heave, roll, pitch, yaw.
+struct WaveLoads {
+  IncidentWave wave;
+  real speed_m_s = 0;
+  real omega_e = 0;
+  real tau = 0;
+  /// Column j: the force of the radiation pressure -rho (i omega_e + V . grad) phi_j for
+  /// a unit amplitude of mode j: F_kj = -int p_j n_k dS (n_k generalised, into the fluid).
+  /// Columns of modes not excited (sway, roll, yaw in head seas) are zero.
+  Mat6c radiation_force = Mat6c::Zero();
+  bool antisymmetric_solved = false;
+  Vec6c incident_force = Vec6c::Zero();     ///< Froude-Krylov, per metre of wave amplitude
+  Vec6c diffraction_force = Vec6c::Zero();  ///< per metre of wave amplitude
+  Vec6c exciting_force() const { return incident_force + diffraction_force; }
+  /// x-velocity of the incident and diffracted wave at the propeller (per metre of wave
+  /// amplitude), for the surge correction (method.md sec. 5).
+  complex propeller_inflow = 0;
+  /// (1/S) int d phi_w / dx dS over the wetted hull.
+  complex orbital_velocity = 0;
+  WaveLoadTimings timings;
+};
+
+/// The operators of one speed, assembled once; then `solve` per heading and frequency.
+class WaveLoadSolver {
+ public:
+  /// `antisymmetric`: assemble the antisymmetric class too (needed unless every heading
+  /// is 0 or 180 deg). A whole-domain `domain` has a single class with all modes.
+  WaveLoadSolver(const UnsteadyDomain& domain, bool antisymmetric, Vec3 propeller_m);
+
+  const UnsteadyDomain& domain() const { return domain_; }
+  /// One incident wave; the antisymmetric class is solved only for oblique headings.
+  WaveLoads solve(const IncidentWave& wave) const;
+
+ private:
+  UnsteadyDomain domain_;
+  Vec3 propeller_m_;
+  real wetted_surface_m2_ = 0;
+  UnsteadyOperator symmetric_;
+  std::optional<UnsteadyOperator> antisymmetric_;
+};
+
+/// tau = omega_e U / g.
+real encounter_tau(real omega_e, real speed_m_s, real g);
+
+}  // namespace seakeep
