@@ -1,0 +1,227 @@
+#include "motions/seakeeping_run.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+#include <map>
+
+#include "core/errors.hpp"
+#include "seakeeping/unsteady_domain.hpp"
+#include "seakeeping/wave_loads.hpp"
+
+namespace seakeep {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+real seconds_since(Clock::time_point start) {
+  return std::chrono::duration<real>(Clock::now() - start).count();
+}
+
+/// Variants that share a base flow share operators and wave loads.
+enum class BaseFlow { uniform, steady_free, steady_fixed };
+BaseFlow base_flow_of(Variant v) {
+  switch (v) {
+    case Variant::classical: return BaseFlow::uniform;
+    case Variant::fixed_attitude: return BaseFlow::steady_fixed;
+    case Variant::full:
+    case Variant::no_surge_correction: break;
+  }
+  return BaseFlow::steady_free;
+}
+
+/// Wavenumber of the short wave behind the ship, (omega_e - U k)^2 = g k, k > omega_e / U.
+real short_radiated_wavenumber(real omega_e, real speed, real g) {
+  const real tau = omega_e * speed / g;
+  const real root = 0.5 * (1 + std::sqrt(1 + 4 * tau));
+  return g / (speed * speed) * root * root;
+}
+
+}  // namespace
+
+std::string to_string(Variant v) {
+  switch (v) {
+    case Variant::full: return "full";
+    case Variant::classical: return "classical";
+    case Variant::fixed_attitude: return "fixed_attitude";
+    case Variant::no_surge_correction: return "no_surge_correction";
+  }
+  return "?";
+}
+
+std::optional<Variant> variant_from_string(const std::string& name) {
+  for (Variant v : {Variant::full, Variant::classical, Variant::fixed_attitude, Variant::no_surge_correction})
+    if (to_string(v) == name) return v;
+  return std::nullopt;
+}
+
+std::vector<std::string> check_unsteady_grid(real spacing_m, real speed, real g,
+                                             const std::vector<real>& omegas,
+                                             const std::vector<real>& headings_deg) {
+  std::vector<std::string> findings;
+  if (omegas.empty() || headings_deg.empty() || !(spacing_m > 0)) return findings;
+  real k_max = 0, short_max = 0;
+  for (const real w : omegas)
+    for (const real mu : headings_deg) {
+      const real k = w * w / g;
+      const real omega_e = w - k * speed * std::cos(mu * pi / 180);
+      k_max = std::max(k_max, k);
+      if (speed > 0 && omega_e * speed / g > 0.25)
+        short_max = std::max(short_max, short_radiated_wavenumber(omega_e, speed, g));
+    }
+  const real incident_points = 2 * pi / k_max / spacing_m;
+  if (incident_points < 10)
+    findings.push_back(fmt::format("the shortest incident wave ({:.3g} m) has {:.1f} free-surface cells per "
+                                   "wavelength (spacing {:.3g} m); 10 or more are advised",
+                                   2 * pi / k_max, incident_points, spacing_m));
+  if (short_max > 0) {
+    const real short_points = 2 * pi / short_max / spacing_m;
+    if (short_points < 6)
+      findings.push_back(fmt::format("the shortest radiated wave behind the ship ({:.3g} m) has {:.1f} cells per "
+                                     "wavelength: it is not resolved and is damped out by the grid (the paper's "
+                                     "resolution does the same)",
+                                     2 * pi / short_max, short_points));
+  }
+  return findings;
+}
+
+SeakeepingRun run_seakeeping(const SteadyProblem& problem, const SteadyOptions& steady_options,
+                             const MassProperties& body_mass, const SeakeepingOptions& options,
+                             const SeakeepingProgress& progress) {
+  SeakeepingRun run;
+  run.problem = problem;
+  run.options = options;
+  auto say = [&](const std::string& line) {
+    if (progress) progress(line);
+  };
+  const real U = problem.speed_m_s, g = problem.g;
+  bool oblique = false;
+  for (const real mu : options.headings_deg) oblique = oblique || std::abs(std::sin(mu * pi / 180)) > 1e-9;
+
+  struct Base {
+    std::optional<SteadySolution> steady;
+    std::optional<UnsteadyDomain> domain;
+    std::optional<WaveLoadSolver> solver;
+    std::map<std::pair<size_t, size_t>, WaveLoads> loads;
+    real assembly_s = 0;
+  };
+  std::map<BaseFlow, Base> bases;
+
+  auto base_for = [&](Variant v) -> Base& {
+    const BaseFlow key = base_flow_of(v);
+    Base& b = bases[key];
+    if (b.solver) return b;
+    auto t = Clock::now();
+    if (key == BaseFlow::uniform) {
+      b.domain = classical_domain(problem, steady_options);
+    } else {
+      SteadyOptions so = steady_options;
+      so.mode = SteadyMode::nonlinear;
+      so.free_attitude = key == BaseFlow::steady_free;
+      say(fmt::format("steady flow for the {} variant{}", to_string(v),
+                      so.free_attitude ? " (free sinkage and trim)" : " (sinkage and trim suppressed)"));
+      b.steady = solve_steady(problem, so, [&](const SteadyIteration& it) {
+        say(fmt::format("  steady step {:2d}  residual {:.3e}  R_w {:.4e} N  {:.2f} s", it.iteration,
+                        it.residual, it.wave_resistance_N, it.total_s()));
+      });
+      run.steady_s += seconds_since(t);
+      if (!b.steady->converged)
+        throw ConvergenceError(fmt::format("the steady flow for the {} variant did not converge ({}); the "
+                                           "unsteady problem needs a converged steady solution",
+                                           to_string(v), b.steady->message));
+      say(fmt::format("  {}: sinkage {:+.4f} m, trim {:+.4f} deg", b.steady->message,
+                      b.steady->dynamic_sinkage_m(), b.steady->dynamic_trim_rad() * 180 / pi));
+      b.domain = steady_domain(*b.steady);
+    }
+    if (options.whole_domain) b.domain = whole_domain(*b.domain);
+    for (const std::string& w : check_unsteady_grid(b.domain->surface_spacing_m, U, g, options.omegas_rad_s,
+                                                    options.headings_deg))
+      run.warnings.push_back(fmt::format("{} variant: {}", to_string(v), w));
+    t = Clock::now();
+    const Vec3 propeller = b.domain->attitude.to_earth(options.propeller_m);
+    b.solver.emplace(*b.domain, oblique || options.whole_domain, propeller);
+    b.assembly_s = seconds_since(t);
+    run.assembly_s += b.assembly_s;
+    say(fmt::format("{} variant: operators for {} hull panels and {} free-surface points assembled in {:.1f} s",
+                    to_string(v), b.domain->hull.panel_count(), b.domain->surface_points.size(), b.assembly_s));
+    return b;
+  };
+
+  // Count the hydrodynamic solves still to do, for the time estimate.
+  size_t to_solve = 0;
+  {
+    std::map<BaseFlow, bool> seen;
+    for (Variant v : options.variants)
+      if (!seen[base_flow_of(v)]) {
+        seen[base_flow_of(v)] = true;
+        to_solve += options.headings_deg.size() * options.omegas_rad_s.size();
+      }
+  }
+  size_t solved = 0;
+  real solving_s = 0;
+
+  for (Variant v : options.variants) {
+    Base& b = base_for(v);
+    VariantSetup setup;
+    setup.variant = v;
+    setup.description = b.domain->description;
+    setup.steady = b.steady;
+    setup.hull_panels = b.domain->hull.panel_count();
+    setup.surface_points = Index(b.domain->surface_points.size());
+    setup.surface_spacing_m = b.domain->surface_spacing_m;
+    setup.mass = body_mass.in_earth_frame(b.domain->attitude);
+    setup.restoring = restoring_matrix(*b.domain, setup.mass,
+                                       v == Variant::fixed_attitude ? WeightTerms::general : WeightTerms::equilibrium);
+    setup.assembly_s = b.assembly_s;
+    b.assembly_s = 0;
+    SurgeCorrection surge = options.surge;
+    if (v == Variant::no_surge_correction) surge.enabled = false;
+
+    for (size_t h = 0; h < options.headings_deg.size(); ++h)
+      for (size_t f = 0; f < options.omegas_rad_s.size(); ++f) {
+        FrequencyResult r;
+        r.variant = v;
+        r.heading_deg = options.headings_deg[h];
+        r.omega_rad_s = options.omegas_rad_s[f];
+        const IncidentWave wave{r.omega_rad_s, r.heading_deg * pi / 180, g};
+        r.wavenumber = wave.wavenumber();
+        r.omega_e_rad_s = wave.encounter_frequency(U);
+        r.tau = encounter_tau(r.omega_e_rad_s, U, g);
+        if (!(r.omega_e_rad_s > 0))
+          r.skipped_because = "encounter frequency <= 0";
+        else if (!(r.tau > options.minimum_tau))
+          r.skipped_because = fmt::format("tau = {:.3f} <= {:.2f}: the staggered-grid radiation condition does not hold",
+                                          r.tau, options.minimum_tau);
+        if (!r.skipped_because.empty()) {
+          say(fmt::format("[{}] heading {:g} deg, omega {:.4f} rad/s: skipped ({})", to_string(v), r.heading_deg,
+                          r.omega_rad_s, r.skipped_because));
+          if (b.loads.find({h, f}) == b.loads.end()) --to_solve;
+          run.results.push_back(std::move(r));
+          continue;
+        }
+        auto cached = b.loads.find({h, f});
+        if (cached == b.loads.end()) {
+          const auto t = Clock::now();
+          cached = b.loads.emplace(std::make_pair(h, f), b.solver->solve(wave)).first;
+          solving_s += seconds_since(t);
+          ++solved;
+        }
+        r.motions = solve_motions(cached->second, setup.mass, setup.restoring, surge);
+        const WaveLoadTimings& tm = cached->second.timings;
+        const real left = solved > 0 ? solving_s / real(solved) * real(to_solve - std::min(to_solve, solved)) : 0;
+        const real k = r.wavenumber;
+        say(fmt::format("[{}] heading {:g} deg, omega {:.4f} rad/s (omega_e {:.4f}, tau {:.2f}): heave/A {:.3f}, "
+                        "pitch/kA {:.3f}  {:.2f} s (combine {:.2f}, factor {:.2f}, solve {:.2f}, forces {:.2f}); "
+                        "about {:.0f} s left",
+                        to_string(v), r.heading_deg, r.omega_rad_s, r.omega_e_rad_s, r.tau,
+                        std::abs(r.motions->motion_cog[2]), std::abs(r.motions->motion_cog[4]) / k, tm.total_s(),
+                        tm.combine_s, tm.factor_s, tm.solve_s, tm.forces_s, left));
+        run.results.push_back(std::move(r));
+      }
+    run.setups.push_back(std::move(setup));
+  }
+  run.frequencies_s = solving_s;
+  return run;
+}
+
+}  // namespace seakeep

@@ -1,0 +1,88 @@
+#pragma once
+// A seakeeping run: the steady solutions its variants need, then every variant x heading x
+// frequency (method.md sec. 1, 6). Variants that share a base flow share its operators
+// and wave loads.
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "motions/motion_equations.hpp"
+#include "motions/restoring.hpp"
+#include "steady/steady_solver.hpp"
+
+namespace seakeep {
+
+/// The paper's variants (method.md sec. 6).
+enum class Variant {
+  full,                 ///< linearised about the nonlinear steady flow, free sinkage and trim
+  classical,            ///< uniform flow, z = 0, calm waterline, no sinkage or trim
+  fixed_attitude,       ///< nonlinear steady flow with sinkage and trim suppressed
+  no_surge_correction,  ///< full, without the surge correction of sec. 5
+};
+std::string to_string(Variant v);
+std::optional<Variant> variant_from_string(const std::string& name);
+
+struct SeakeepingOptions {
+  std::vector<Variant> variants{Variant::full};
+  std::vector<real> headings_deg;
+  std::vector<real> omegas_rad_s;   ///< wave frequencies, earth frame
+  SurgeCorrection surge;            ///< for every variant but no_surge_correction
+  Vec3 propeller_m = Vec3::Zero();  ///< body frame (x_p, 0, z_p)
+  /// The staggered radiation condition holds for tau > this (method.md sec. 2).
+  real minimum_tau = 0.25;
+  /// Solve on the whole domain instead of the symmetric halves (for checks).
+  bool whole_domain = false;
+};
+
+/// One heading and frequency of one variant: the motions, or why it was skipped.
+struct FrequencyResult {
+  Variant variant = Variant::full;
+  real heading_deg = 0;
+  real omega_rad_s = 0;
+  real omega_e_rad_s = 0;
+  real tau = 0;
+  real wavenumber = 0;
+  std::optional<MotionResult> motions;  ///< empty when skipped
+  std::string skipped_because;
+};
+
+/// What a variant was computed about.
+struct VariantSetup {
+  Variant variant = Variant::full;
+  std::string description;
+  std::optional<SteadySolution> steady;  ///< empty for classical
+  Index hull_panels = 0, surface_points = 0;  ///< on the half
+  real surface_spacing_m = 0;
+  Mat6 restoring = Mat6::Zero();     ///< about the origin, force = restoring * u
+  MassProperties mass;               ///< earth frame at the steady attitude
+  real assembly_s = 0;               ///< operators of this base flow (0 if shared)
+};
+
+struct SeakeepingRun {
+  SteadyProblem problem;
+  SeakeepingOptions options;
+  std::vector<VariantSetup> setups;
+  std::vector<FrequencyResult> results;  ///< variant-major, then heading, then frequency
+  std::vector<std::string> warnings;     ///< pre-solve checks, unconverged steady flows
+  real steady_s = 0, assembly_s = 0, frequencies_s = 0;
+};
+
+/// Progress: a line for the log (already formatted).
+using SeakeepingProgress = std::function<void(const std::string&)>;
+
+/// Runs every variant. A steady solution that does not converge stops the run for the
+/// variants that need it (ConvergenceError): the unsteady problem assumes the steady
+/// conditions hold (method.md sec. 3).
+SeakeepingRun run_seakeeping(const SteadyProblem& problem, const SteadyOptions& steady_options,
+                             const MassProperties& body_mass, const SeakeepingOptions& options,
+                             const SeakeepingProgress& progress = {});
+
+/// The pre-solve check of the unsteady grid: points per wavelength of the incident wave
+/// and of the shortest radiated wave (downstream, (omega_e - U k)^2 = g k) at the highest
+/// encounter frequency of the run.
+std::vector<std::string> check_unsteady_grid(real spacing_m, real speed_m_s, real g,
+                                             const std::vector<real>& omegas_rad_s,
+                                             const std::vector<real>& headings_deg);
+
+}  // namespace seakeep
