@@ -1,6 +1,7 @@
 # ITTC S-175 containership, design condition (Bertram & Thiart 1998, Table 1; method.md sec. 8).
 # Run:  ./build/seakeep hydrostatics examples/s175.yaml
 #       ./build/seakeep mesh examples/s175.yaml -o results/s175
+#       ./build/seakeep run examples/s175.yaml -o results/s175
 name: S-175 containership, design condition
 hull:
   length_m: 175.0
@@ -22,9 +23,15 @@ speed:
 waves:
   headings_deg: [180, 150]
   omega_nd: {from: 1.5, to: 4.5, step: 0.25}
+seakeeping:
+  variants: [full, classical, fixed_attitude, no_surge_correction]
+  surge_correction:                    # the paper's Table 1 (method.md sec. 5)
+    resistance_slope_N_s_m: 500000     # R'
+    thrust_slope_N_s_m: -150000        # (1-t)(1-w) T'
+    propeller_x_m: -87.5               # x_p
 numerics:
   hull_panels:
-    length: 60
-    girth: 20
+    length: 35                         # 35 x 18 = 630 panels on the half, about the paper's 631
+    girth: 18
 outputs:
   directory: ../results/s175

@@ -14,7 +14,13 @@ namespace {
 
 class S175Equilibrium : public ::testing::Test {
  protected:
-  CaseFile spec = read_case_file(testing::source_dir() / "examples/s175.yaml");
+  // 60 x 20 panels: the mesh these checks were set on (the example runs at the paper's 35 x 18).
+  CaseFile spec = [] {
+    CaseFile s = read_case_file(testing::source_dir() / "examples/s175.yaml");
+    s.hull_mesh.length_panels = 60;
+    s.hull_mesh.girth_panels = 20;
+    return s;
+  }();
   OffsetsHull hull{read_offsets_csv(testing::source_dir() / "examples/s175_offsets_seaway.csv"),
                    spec.hull.length_m, spec.hull.draft_m};
   real rho = spec.environment.water_density_kg_m3, g = spec.environment.gravity_m_s2;

@@ -55,7 +55,7 @@ Hydrostatics panel_hydrostatics(const S175& s, int length_panels, int girth_pane
 TEST(S175Hydrostatics, PanelsAgreeWithTheLoftedSections) {
   const S175 s;
   const HullIntegrals sections = integrate_lofted_sections(s.hull);
-  // 120 x 40 panels on the half hull; the example's 60 x 20 is reported in docs/validation.md.
+  // 120 x 40 panels on the half hull; 60 x 20 is reported in docs/validation.md.
   const Hydrostatics h = panel_hydrostatics(s, 120, 40);
   const real keel = -s.spec.hull.draft_m;
   auto near = [](real panels, real reference) {
@@ -104,7 +104,9 @@ TEST(S175Hydrostatics, AgreesWithVeresFromTheSameOffsets) {
   const S175 s;
   auto reference = read_particulars();
   const real rho = 1025.0;  // the density VERES used (particulars.csv, displacement row note)
-  const Hydrostatics h = panel_hydrostatics(s, s.spec.hull_mesh.length_panels, s.spec.hull_mesh.girth_panels);
+  // 60 x 20: the mesh this comparison was made on (the example itself runs at the
+  // paper's 35 x 18).
+  const Hydrostatics h = panel_hydrostatics(s, 60, 20);
   const real keel = -s.spec.hull.draft_m;
   const real kg = reference.at("VCG (KG)");
   const real kb = h.centre_of_buoyancy_m.z() - keel;

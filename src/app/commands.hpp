@@ -30,9 +30,15 @@ struct SteadyArguments {
   bool fixed_attitude = false;  ///< hold sinkage and trim at the floating position at rest
 };
 
+struct RunArguments {
+  std::filesystem::path case_file;
+  std::optional<std::filesystem::path> output_directory;
+};
+
 int run_double_body(const DoubleBodyArguments& arguments);
 int run_hydrostatics(const HydrostaticsArguments& arguments);
 int run_mesh(const MeshArguments& arguments);
 int run_steady(const SteadyArguments& arguments);
+int run_seakeeping_command(const RunArguments& arguments);
 
 }  // namespace seakeep

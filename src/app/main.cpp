@@ -48,6 +48,13 @@ int main(int argc, char** argv) {
   steady_command->add_flag("--fixed-attitude", steady.fixed_attitude,
                            "hold sinkage and trim at the floating position at rest");
 
+  RunArguments run;
+  std::string run_output;
+  auto* run_command = app.add_subcommand(
+      "run", "motions in regular waves at speed: RAOs, added mass, damping, exciting forces, per variant");
+  run_command->add_option("case", run.case_file, "case file (YAML)")->required();
+  run_command->add_option("-o,--output", run_output, "output folder (default: the case's outputs.directory)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -65,6 +72,10 @@ int main(int argc, char** argv) {
     if (*steady_command) {
       if (!steady_output.empty()) steady.output_directory = steady_output;
       return run_steady(steady);
+    }
+    if (*run_command) {
+      if (!run_output.empty()) run.output_directory = run_output;
+      return run_seakeeping_command(run);
     }
     if (*mesh_command) {
       if (!mesh_output.empty()) mesh.output_directory = mesh_output;

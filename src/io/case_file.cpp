@@ -329,6 +329,40 @@ SteadyOptions read_steady(const Value& v) {
   return steady;
 }
 
+SeakeepingSpec read_seakeeping(const Value& v, const HullSpec& hull) {
+  const Map m = v.map({"variants", "surge_correction"});
+  SeakeepingSpec spec;
+  spec.surge.enabled = false;
+  spec.propeller_m = Vec3(-0.5 * hull.length_m, 0, -0.5 * hull.draft_m);
+  if (auto x = m.get("variants")) {
+    spec.variants.clear();
+    for (const Value& item : x->list(1)) {
+      const std::size_t k = item.choice({"full", "classical", "fixed_attitude", "no_surge_correction"});
+      const Variant variant = *variant_from_string(
+          std::string(std::array<std::string_view, 4>{"full", "classical", "fixed_attitude", "no_surge_correction"}[k]));
+      if (std::find(spec.variants.begin(), spec.variants.end(), variant) != spec.variants.end())
+        item.fail(fmt::format("variant '{}' is listed twice", item.text()));
+      spec.variants.push_back(variant);
+    }
+  }
+  if (auto x = m.get("surge_correction")) {
+    const Map s = x->map({"resistance_slope_N_s_m", "thrust_slope_N_s_m", "propeller_x_m", "propeller_z_m",
+                          "wave_terms"});
+    spec.surge.enabled = true;
+    spec.surge.resistance_slope_N_s_m = s.require("resistance_slope_N_s_m", "R' = dR/dU").number();
+    spec.surge.thrust_slope_N_s_m = s.require("thrust_slope_N_s_m", "(1-t)(1-w) T'").number();
+    spec.propeller_m.x() = s.require("propeller_x_m", "x_p, body frame").number();
+    if (auto z = s.get("propeller_z_m")) spec.propeller_m.z() = z->number();
+    if (auto w = s.get("wave_terms")) spec.surge.wave_terms = w->boolean();
+  }
+  const bool wants_correction =
+      std::find(spec.variants.begin(), spec.variants.end(), Variant::no_surge_correction) != spec.variants.end();
+  if (wants_correction && !spec.surge.enabled)
+    m.fail_missing("surge_correction", "the no_surge_correction variant compares against a run with the "
+                                       "surge correction, which needs its slopes");
+  return spec;
+}
+
 OutputsSpec read_outputs(const Value* v, const fs::path& case_dir) {
   OutputsSpec outputs;
   outputs.directory = "results";
@@ -371,7 +405,7 @@ CaseFile read_case_file(const std::filesystem::path& path) {
   const std::string text = read_whole_file(path);
   const Value root = Value::parse_document(text, path.string());
   const Map top = root.map({"name", "hull", "environment", "loading", "speed", "waves",
-                            "numerics", "steady", "outputs"});
+                            "numerics", "steady", "seakeeping", "outputs"});
   const fs::path case_dir = path.parent_path();
 
   CaseFile cf;
@@ -384,6 +418,12 @@ CaseFile read_case_file(const std::filesystem::path& path) {
   if (auto waves = top.get("waves")) cf.waves = read_waves(*waves);
   if (auto numerics = top.get("numerics")) cf.hull_mesh = read_numerics(*numerics);
   if (auto steady = top.get("steady")) cf.steady = read_steady(*steady);
+  if (auto seakeeping = top.get("seakeeping")) {
+    cf.seakeeping = read_seakeeping(*seakeeping, cf.hull);
+  } else {
+    cf.seakeeping.surge.enabled = false;
+    cf.seakeeping.propeller_m = Vec3(-0.5 * cf.hull.length_m, 0, -0.5 * cf.hull.draft_m);
+  }
   const auto outputs = top.get("outputs");
   cf.outputs = read_outputs(outputs ? &*outputs : nullptr, case_dir);
   return cf;

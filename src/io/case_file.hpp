@@ -9,6 +9,7 @@
 #include "core/errors.hpp"
 #include "core/types.hpp"
 #include "geometry/hull.hpp"
+#include "motions/seakeeping_run.hpp"
 #include "steady/steady_solver.hpp"
 
 namespace seakeep {
@@ -84,6 +85,13 @@ struct WavesSpec {
   std::vector<real> omega_rad_s(real length_m, real gravity_m_s2) const;
 };
 
+/// The `seakeeping` section: which variants to run and the surge correction's inputs.
+struct SeakeepingSpec {
+  std::vector<Variant> variants{Variant::full};
+  SurgeCorrection surge;            ///< enabled only if the section gives its slopes
+  Vec3 propeller_m = Vec3::Zero();  ///< body frame; x_p given with the slopes
+};
+
 struct OutputsSpec {
   std::filesystem::path directory;  ///< resolved against the case file's folder; empty = "results"
 };
@@ -99,6 +107,7 @@ struct CaseFile {
   std::optional<WavesSpec> waves;
   HullMeshOptions hull_mesh;
   SteadyOptions steady;  ///< the `steady` section, defaults where it is silent
+  SeakeepingSpec seakeeping;
   OutputsSpec outputs;
 
   real speed_m_s() const;  ///< from Fn or m/s, whichever was given (0 if none)

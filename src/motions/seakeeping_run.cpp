@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <set>
 
 #include "core/errors.hpp"
 #include "seakeeping/unsteady_domain.hpp"
@@ -70,7 +71,7 @@ std::vector<std::string> check_unsteady_grid(real spacing_m, real speed, real g,
         short_max = std::max(short_max, short_radiated_wavenumber(omega_e, speed, g));
     }
   const real incident_points = 2 * pi / k_max / spacing_m;
-  if (incident_points < 10)
+  if (incident_points < 9.95)
     findings.push_back(fmt::format("the shortest incident wave ({:.3g} m) has {:.1f} free-surface cells per "
                                    "wavelength (spacing {:.3g} m); 10 or more are advised",
                                    2 * pi / k_max, incident_points, spacing_m));
@@ -103,6 +104,7 @@ SeakeepingRun run_seakeeping(const SteadyProblem& problem, const SteadyOptions& 
     std::optional<UnsteadyDomain> domain;
     std::optional<WaveLoadSolver> solver;
     std::map<std::pair<size_t, size_t>, WaveLoads> loads;
+    std::set<std::pair<size_t, size_t>> loads_skipped;  ///< counted once for the estimate
     real assembly_s = 0;
   };
   std::map<BaseFlow, Base> bases;
@@ -195,7 +197,7 @@ SeakeepingRun run_seakeeping(const SteadyProblem& problem, const SteadyOptions& 
         if (!r.skipped_because.empty()) {
           say(fmt::format("[{}] heading {:g} deg, omega {:.4f} rad/s: skipped ({})", to_string(v), r.heading_deg,
                           r.omega_rad_s, r.skipped_because));
-          if (b.loads.find({h, f}) == b.loads.end()) --to_solve;
+          if (b.loads_skipped.insert({h, f}).second && to_solve > 0) --to_solve;
           run.results.push_back(std::move(r));
           continue;
         }

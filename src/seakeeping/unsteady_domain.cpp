@@ -142,9 +142,11 @@ UnsteadyDomain whole_domain(const UnsteadyDomain& half) {
     polygons.push_back(p);
   }
   for (Index i = 0; i < half.hull.panel_count(); ++i) {
-    // Mirrored and reversed, so the normal still points into the fluid.
+    // Mirrored and reversed (0, 3, 2, 1), so the normal still points into the fluid and
+    // the panel splits along the same diagonal 0-2 as its original (exact integrals over
+    // a warped panel depend on the diagonal).
     std::array<Vec3, 4> p;
-    for (int c = 0; c < 4; ++c) p[size_t(c)] = mirror(half.hull.vertex(i, 3 - c));
+    for (int c = 0; c < 4; ++c) p[size_t(c)] = mirror(half.hull.vertex(i, (4 - c) % 4));
     polygons.push_back(p);
   }
   d.hull = panel_mesh_from_polygons(polygons, Symmetry::none);

@@ -1,0 +1,88 @@
+// `seakeep run CASE -o DIR`: the steady flows the case's variants need, then motions in
+// regular waves for every variant x heading x frequency (method.md sec. 1-6).
+#include <fmt/format.h>
+
+#include <chrono>
+#include <nlohmann/json.hpp>
+
+#include "app/commands.hpp"
+#include "app/json_values.hpp"
+#include "core/errors.hpp"
+#include "io/atomic_file.hpp"
+#include "io/case_model.hpp"
+#include "io/seakeeping_output.hpp"
+#include "io/steady_output.hpp"
+
+namespace seakeep {
+
+using json = nlohmann::ordered_json;
+
+int run_seakeeping_command(const RunArguments& arguments) {
+  const auto start = std::chrono::steady_clock::now();
+  const CaseFile spec = read_case_file(arguments.case_file);
+  if (!spec.waves)
+    throw InputError({spec.path.string(), 0, 0, "waves"},
+                     "the run needs a `waves` section: headings_deg and one of omega_rad_s, omega_nd, lambda_over_L");
+  const real speed = spec.speed_m_s();
+  if (!(speed > 0)) {
+    SourceLocation where = spec.speed.where;
+    if (where.file.empty()) where = {spec.path.string(), 0, 0, "speed"};
+    throw InputError(where, fmt::format("the seakeeping solver works at forward speed (tau > 0.25): speed.froude "
+                                        "or speed.m_s must be > 0 (got {})", speed));
+  }
+  const CaseModel model = build_case_model(spec);
+  const Equilibrium rest = floating_position_at_rest(model);
+  const SteadyProblem problem = steady_problem_for(model, rest);
+
+  SeakeepingOptions options;
+  options.variants = spec.seakeeping.variants;
+  options.headings_deg = spec.waves->headings_deg;
+  options.omegas_rad_s = spec.waves->omega_rad_s(model.length_m(), model.g());
+  options.surge = spec.seakeeping.surge;
+  options.propeller_m = spec.seakeeping.propeller_m;
+
+  std::string variants;
+  for (Variant v : options.variants) variants += (variants.empty() ? "" : ", ") + to_string(v);
+  fmt::print(stderr, "seakeep: {} at Fn {:.4f} (U {:.4f} m/s): {} heading(s) x {} frequencies, variants {}\n",
+             spec.name, speed / std::sqrt(model.g() * model.length_m()), speed, options.headings_deg.size(),
+             options.omegas_rad_s.size(), variants);
+  const SeakeepingRun run = run_seakeeping(problem, spec.steady, model.mass, options, [](const std::string& line) {
+    fmt::print(stderr, "seakeep: {}\n", line);
+  });
+  for (const std::string& w : run.warnings) fmt::print(stderr, "seakeep: warning: {}\n", w);
+
+  json summary;
+  summary["case"] = spec.name;
+  summary["hull"] = model.hull->description();
+  summary.update(seakeeping_summary_json(run));
+  summary["timings_s"]["total"] =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  const std::string title = fmt::format("seakeep run: {} (Fn {:.4f})", spec.name,
+                                        speed / std::sqrt(model.g() * model.length_m()));
+  const auto directory = arguments.output_directory.value_or(spec.outputs.directory);
+  OutputBatch batch(directory);
+  batch.add("raos.csv", [&](std::ostream& o) { write_raos_csv(o, run, title); });
+  batch.add("coefficients.csv", [&](std::ostream& o) { write_coefficients_csv(o, run, title); });
+  batch.add("excitation.csv", [&](std::ostream& o) { write_excitation_csv(o, run, title); });
+  batch.add("summary.json", [&](std::ostream& o) { o << summary.dump(2) << '\n'; });
+  for (const VariantSetup& s : run.setups)
+    if (s.steady && s.variant != Variant::no_surge_correction) {
+      json steady;
+      steady["case"] = spec.name;
+      steady["variant"] = to_string(s.variant);
+      steady["conventions"] = conventions_json();
+      steady.update(steady_summary_json(*s.steady));
+      batch.add(fmt::format("steady_{}.json", to_string(s.variant)),
+                [steady](std::ostream& o) { o << steady.dump(2) << '\n'; });
+    }
+  for (const auto& written : batch.commit()) fmt::print("wrote {}\n", written.string());
+  size_t computed = 0, skipped = 0;
+  for (const FrequencyResult& r : run.results) (r.motions ? computed : skipped)++;
+  fmt::print("Seakeep run: {}: {} frequencies computed, {} skipped (tau <= {:.2f} or omega_e <= 0; listed in "
+             "summary.json); steady {:.1f} s, assembly {:.1f} s, frequencies {:.1f} s\n",
+             spec.name, computed, skipped, options.minimum_tau, run.steady_s, run.assembly_s, run.frequencies_s);
+  return 0;
+}
+
+}  // namespace seakeep

@@ -1,0 +1,57 @@
+// The symmetric split (method.md sec. 4.5): an oblique-sea case solved on the whole
+// domain, hull and free surface mirrored explicitly and no image sources, must agree with
+// the two half-domain problems (y-even and y-odd parts, image sources of either sign) to
+// 1e-6. Classic Wigley at Fn 0.3, 150 deg, a coarse grid, classical and full base flows.
+#include <gtest/gtest.h>
+
+#include <iostream>
+
+#include "io/case_model.hpp"
+#include "motions/seakeeping_run.hpp"
+#include "support/test_paths.hpp"
+
+namespace seakeep {
+namespace {
+
+real relative_difference(const Vec6c& a, const Vec6c& b) { return (a - b).norm() / b.norm(); }
+
+void expect_split_equals_whole(Variant variant) {
+  CaseFile spec = read_case_file(testing::source_dir() / "examples/wigley_classic.yaml");
+  spec.hull_mesh.length_panels = 16;
+  spec.hull_mesh.girth_panels = 4;
+  const CaseModel model = build_case_model(spec);
+  const Equilibrium rest = floating_position_at_rest(model);
+  const SteadyProblem problem = steady_problem_for(model, rest);
+  SteadyOptions steady;
+  steady.grid.points_per_wavelength = 6;
+  steady.grid.cells_along_hull = 10;
+  steady.grid.side_lengths = 0.6;
+  steady.grid.behind_lengths = 0.6;
+  SeakeepingOptions options;
+  options.variants = {variant};
+  options.headings_deg = {150};
+  options.omegas_rad_s = {3.0 * std::sqrt(model.g() / model.length_m())};
+  options.surge.enabled = false;
+  const SeakeepingRun split = run_seakeeping(problem, steady, model.mass, options);
+  options.whole_domain = true;
+  const SeakeepingRun whole = run_seakeeping(problem, steady, model.mass, options);
+  const MotionResult& s = *split.results.front().motions;
+  const MotionResult& w = *whole.results.front().motions;
+  real radiation = 0;
+  for (int j = 0; j < 6; ++j)
+    radiation = std::max(radiation, relative_difference(s.loads.radiation_force.col(j), w.loads.radiation_force.col(j)));
+  const real exciting = relative_difference(s.loads.exciting_force(), w.loads.exciting_force());
+  const real motion = relative_difference(s.motion_origin, w.motion_origin);
+  std::cout << to_string(variant) << ": split vs whole domain (" << split.setups.front().hull_panels << " + "
+            << split.setups.front().surface_points << " unknowns on the half): radiation force " << radiation
+            << ", exciting force " << exciting << ", motions " << motion << " (relative)\n";
+  EXPECT_LT(radiation, 1e-6);
+  EXPECT_LT(exciting, 1e-6);
+  EXPECT_LT(motion, 1e-6);
+}
+
+TEST(SeakeepingSymmetry, ClassicalSplitEqualsWholeDomain) { expect_split_equals_whole(Variant::classical); }
+TEST(SeakeepingSymmetry, FullSplitEqualsWholeDomain) { expect_split_equals_whole(Variant::full); }
+
+}  // namespace
+}  // namespace seakeep
