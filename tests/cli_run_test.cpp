@@ -1,0 +1,92 @@
+// `seakeep run` end to end on a small Wigley case: the four output files with the issue's
+// exact leading columns, frequencies with tau <= 0.25 listed as skipped (never computed
+// silently), a missing waves section and a zero speed refused as bad input.
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "support/test_paths.hpp"
+
+namespace seakeep {
+namespace {
+
+using testing::quoted;
+using testing::read_all;
+using testing::run_seakeep;
+using testing::scratch_dir;
+using testing::write_text;
+
+std::string wigley_run_case(const std::string& speed, const std::string& waves) {
+  return fmt::format(
+      "name: run test\n"
+      "hull:\n  length_m: 1.0\n  beam_m: 0.1\n  draft_m: 0.0625\n"
+      "  wigley:\n    family: classic\n    freeboard_m: 0.05\n"
+      "environment:\n  water_density_kg_m3: 1000.0\n  gravity_m_s2: 9.81\n"
+      "loading:\n  mass_from_displacement: true\n  centre_of_gravity: {{x_m: 0.0, z_m: 0.0}}\n"
+      "  radii_of_gyration_m: [0.04, 0.25, 0.25]\n"
+      "speed:\n  {}\n"
+      "{}"
+      "numerics:\n  hull_panels: {{length: 16, girth: 4}}\n"
+      "steady:\n  free_surface: {{points_per_wavelength: 8, cells_along_hull: 10, side_lengths: 0.6, "
+      "behind_lengths: 0.6}}\n"
+      "seakeeping:\n  variants: [classical, full]\n",
+      speed, waves);
+}
+
+std::string first_data_header(const std::string& csv) {
+  size_t start = 0;
+  while (start < csv.size() && csv[start] == '#') start = csv.find('\n', start) + 1;
+  return csv.substr(start, csv.find('\n', start) - start);
+}
+
+TEST(CliRun, WritesRaosCoefficientsExcitationAndSummary) {
+  const auto dir = scratch_dir("cli-run");
+  const auto case_file = dir / "case.yaml";
+  // Heading 0 (following seas) at a low frequency has tau < 0.25: it must be skipped.
+  write_text(case_file, wigley_run_case("froude: 0.3", "waves:\n  headings_deg: [180, 150, 0]\n  omega_nd: [2.0, 3.0]\n"));
+  const auto out = dir / "out";
+  const auto r = run_seakeep(fmt::format("run {} -o {}", quoted(case_file), quoted(out)));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("skipped (tau"), std::string::npos) << r.output;
+
+  const std::string raos = read_all(out / "raos.csv");
+  EXPECT_EQ(first_data_header(raos),
+            "variant,heading_deg,omega_rad_s,omega_e_rad_s,omega_nd,lambda_over_L,tau,mode,amplitude_nd,phase_deg,"
+            "amplitude_si,unit");
+  EXPECT_NE(raos.find("# skipped: classical heading 0 deg"), std::string::npos);
+  EXPECT_NE(raos.find("\nfull,150,"), std::string::npos);
+  EXPECT_NE(raos.find(",roll,"), std::string::npos);
+  EXPECT_EQ(first_data_header(read_all(out / "coefficients.csv")),
+            "variant,omega_e_rad_s,radiating_mode,influenced_mode,added_mass,damping");
+  EXPECT_EQ(first_data_header(read_all(out / "excitation.csv")),
+            "variant,heading_deg,omega_rad_s,omega_e_rad_s,mode,amplitude,phase_deg");
+  const auto j = nlohmann::json::parse(std::ifstream(out / "summary.json"));
+  for (const char* key : {"axes", "time_factor", "phase_reference", "normalisation", "reference_point",
+                          "split_at_speed"})
+    EXPECT_TRUE(j["conventions"].contains(key)) << key;
+  EXPECT_FALSE(j["skipped"].empty());
+  for (const auto& s : j["skipped"]) EXPECT_LE(s["tau"].get<double>(), 0.25);
+  EXPECT_EQ(j["variants"].size(), 2u);
+  EXPECT_TRUE(std::filesystem::exists(out / "steady_full.json"));
+}
+
+TEST(CliRun, RefusesACaseWithoutWavesOrSpeed) {
+  const auto dir = scratch_dir("cli-run-bad");
+  write_text(dir / "no_waves.yaml", wigley_run_case("froude: 0.3", ""));
+  auto r = run_seakeep(fmt::format("run {} -o {}", quoted(dir / "no_waves.yaml"), quoted(dir / "a")));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("waves"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "a" / "raos.csv"));
+  write_text(dir / "no_speed.yaml",
+             wigley_run_case("froude: 0.0", "waves:\n  headings_deg: [180]\n  omega_nd: [2.0]\n"));
+  r = run_seakeep(fmt::format("run {} -o {}", quoted(dir / "no_speed.yaml"), quoted(dir / "b")));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("speed"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "b" / "raos.csv"));
+}
+
+}  // namespace
+}  // namespace seakeep
