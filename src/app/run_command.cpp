@@ -23,13 +23,7 @@ int run_seakeeping_command(const RunArguments& arguments) {
   if (!spec.waves)
     throw InputError({spec.path.string(), 0, 0, "waves"},
                      "the run needs a `waves` section: headings_deg and one of omega_rad_s, omega_nd, lambda_over_L");
-  const real speed = spec.speed_m_s();
-  if (!(speed > 0)) {
-    SourceLocation where = spec.speed.where;
-    if (where.file.empty()) where = {spec.path.string(), 0, 0, "speed"};
-    throw InputError(where, fmt::format("the seakeeping solver works at forward speed (tau > 0.25): speed.froude "
-                                        "or speed.m_s must be > 0 (got {})", speed));
-  }
+  const real speed = forward_speed(spec, "the seakeeping solver works at forward speed (tau > 0.25)");
   const CaseModel model = build_case_model(spec);
   const Equilibrium rest = floating_position_at_rest(model);
   const SteadyProblem problem = steady_problem_for(model, rest);

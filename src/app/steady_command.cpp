@@ -39,13 +39,7 @@ void print_step(const SteadyIteration& it, const Attitude& at_rest) {
 
 int run_steady(const SteadyArguments& arguments) {
   const CaseFile spec = read_case_file(arguments.case_file);
-  const real speed = spec.speed_m_s();
-  if (!(speed > 0)) {
-    SourceLocation where = spec.speed.where;
-    if (where.file.empty()) where = {spec.path.string(), 0, 0, "speed"};
-    throw InputError(where, fmt::format("the steady flow needs a forward speed: speed.froude or "
-                                        "speed.m_s must be > 0 (got {})", speed));
-  }
+  const real speed = forward_speed(spec, "the steady flow needs a forward speed");
   const CaseModel model = build_case_model(spec);
   const SteadyOptions options = options_from(spec, arguments);
 

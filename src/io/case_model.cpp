@@ -1,5 +1,7 @@
 #include "io/case_model.hpp"
 
+#include <fmt/format.h>
+
 #include "io/hull_loader.hpp"
 
 namespace seakeep {
@@ -29,6 +31,16 @@ CaseModel build_case_model(const CaseFile& spec) {
     model.mass = MassProperties::from_radii_of_gyration(mass, loading.centre_of_gravity_m, radii);
   }
   return model;
+}
+
+real forward_speed(const CaseFile& spec, const std::string& why) {
+  const real speed = spec.speed_m_s();
+  if (!(speed > 0)) {
+    SourceLocation where = spec.speed.where;
+    if (where.file.empty()) where = {spec.path.string(), 0, 0, "speed"};
+    throw InputError(where, fmt::format("{}: speed.froude or speed.m_s must be > 0 (got {})", why, speed));
+  }
+  return speed;
 }
 
 Equilibrium floating_position_at_rest(const CaseModel& model) {

@@ -26,6 +26,10 @@ struct CaseModel {
 /// Reads the hull, meshes it at the reference draft and resolves the loading.
 CaseModel build_case_model(const CaseFile& spec);
 
+/// The case's speed; InputError at the speed line (or the file) if it is not > 0.
+/// `why` ends the message: what needs the forward speed.
+real forward_speed(const CaseFile& spec, const std::string& why);
+
 /// The floating position at rest in calm water (throws ConvergenceError if not found).
 Equilibrium floating_position_at_rest(const CaseModel& model);
 
