@@ -6,33 +6,19 @@
 
 #include <cmath>
 
-#include "geometry/equilibrium.hpp"
-#include "geometry/hydrostatics.hpp"
-#include "geometry/offsets_hull.hpp"
-#include "io/offsets_reader.hpp"
-#include "steady/steady_solver.hpp"
+#include "io/case_model.hpp"
 
 namespace {
 
 using namespace seakeep;
 
 void S175NonlinearSteady(benchmark::State& state) {
-  const OffsetsHull hull(
-      read_offsets_csv(std::string(SEAKEEP_SOURCE_DIR) + "/examples/s175_offsets_seaway.csv"), 175.0, 9.5);
-  SteadyProblem p;
-  p.hull = &hull;
-  p.hull_mesh.length_panels = int(state.range(0));
-  p.hull_mesh.girth_panels = int(state.range(1));
-  p.length_m = 175.0;
-  p.rho = 1025;
-  p.g = 9.81;
-  p.speed_m_s = 0.275 * std::sqrt(p.g * p.length_m);
-  const Hydrostatics at_draft = compute_hydrostatics(hull.mesh({}, Waterline{}, p.hull_mesh).mesh);
-  p.mass_kg = p.rho * at_draft.volume_m3;
-  p.centre_of_gravity_body_m = Vec3(-2.48, 0, 0.02);  // the example's loading (examples/s175.yaml)
-  const Equilibrium rest = find_equilibrium(hull, p.hull_mesh, p.rho, p.g, p.mass_kg, p.centre_of_gravity_body_m);
-  p.static_attitude = rest.attitude;
-  p.reference_wetted_surface_m2 = rest.hydrostatics.wetted_surface_m2;
+  // The example case (hull, loading, speed) at the benchmark's panelling.
+  CaseFile spec = read_case_file(std::string(SEAKEEP_SOURCE_DIR) + "/examples/s175.yaml");
+  spec.hull_mesh.length_panels = int(state.range(0));
+  spec.hull_mesh.girth_panels = int(state.range(1));
+  const CaseModel model = build_case_model(spec);
+  const SteadyProblem p = steady_problem_for(model, floating_position_at_rest(model));
   SteadyOptions options;
   options.grid.points_per_wavelength = real(state.range(2));
 

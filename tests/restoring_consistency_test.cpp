@@ -9,18 +9,18 @@
 #include <iostream>
 
 #include "geometry/hydrostatics.hpp"
-#include "io/case_model.hpp"
 #include "motions/restoring.hpp"
 #include "seakeeping/unsteady_domain.hpp"
-#include "support/test_paths.hpp"
+#include "support/case_problem.hpp"
 
 namespace seakeep {
 namespace {
 
 void expect_restoring_is_hydrostatic(const char* example, real tolerance) {
-  const CaseModel model = build_case_model(read_case_file(testing::source_dir() / example));
-  const Equilibrium rest = floating_position_at_rest(model);
-  const SteadyProblem problem = steady_problem_for(model, rest);
+  const testing::LoadedCase loaded = testing::load_case(example);
+  const CaseModel& model = loaded.model;
+  const Equilibrium& rest = loaded.rest;
+  const SteadyProblem& problem = loaded.problem;
   const UnsteadyDomain domain = classical_domain(problem, SteadyOptions{});
 
   const Hydrostatics h = compute_hydrostatics(domain.hull);
@@ -51,6 +51,29 @@ TEST(RestoringConsistency, S175PressureAndWeightTermsGiveTheHydrostaticMatrix) {
 
 TEST(RestoringConsistency, WigleyPressureAndWeightTermsGiveTheHydrostaticMatrix) {
   expect_restoring_is_hydrostatic("examples/wigley_classic.yaml", 1e-6);
+}
+
+}  // namespace
+}  // namespace seakeep
+
+namespace seakeep {
+namespace {
+
+// The general weight terms (fixed attitude at speed, method.md sec. 4.7) must reduce to the
+// equilibrium form when the steady force and moment balance the weight: F0 = -G,
+// M0 = -x_g x G. A check of their algebra (the Jacobi identity), off the centre of buoyancy.
+TEST(RestoringConsistency, GeneralWeightTermsReduceToTheEquilibriumFormAtEquilibrium) {
+  const testing::LoadedCase loaded = testing::load_case("examples/s175.yaml");
+  UnsteadyDomain domain = classical_domain(loaded.problem, SteadyOptions{});
+  const MassProperties mass = loaded.model.mass.in_earth_frame(loaded.rest.attitude);
+  const Vec3 weight(0, 0, -mass.mass_kg * domain.g);
+  domain.steady_force_N = -weight;
+  domain.steady_moment_N_m = -mass.centre_of_gravity_m.cross(weight);
+  const Mat6 equilibrium = restoring_matrix(domain, mass, WeightTerms::equilibrium);
+  const Mat6 general = restoring_matrix(domain, mass, WeightTerms::general);
+  const real difference = (general - equilibrium).norm() / equilibrium.norm();
+  std::cout << "general vs equilibrium weight terms at equilibrium: " << difference << " relative\n";
+  EXPECT_LT(difference, 1e-12);
 }
 
 }  // namespace

@@ -8,36 +8,16 @@
 #include <cmath>
 #include <iostream>
 
-#include "geometry/equilibrium.hpp"
-#include "geometry/hydrostatics.hpp"
-#include "geometry/offsets_hull.hpp"
-#include "io/case_file.hpp"
-#include "io/hull_loader.hpp"
 #include "steady/steady_solver.hpp"
-#include "support/test_paths.hpp"
+#include "support/case_problem.hpp"
 
 namespace seakeep {
 namespace {
 
 TEST(S175Steady, NonlinearIterationConvergesWithinTenSteps) {
-  const CaseFile spec = read_case_file(testing::source_dir() / "examples/s175.yaml");
-  const auto hull = load_hull(spec.hull);
-  SteadyProblem p;
-  p.hull = hull.get();
-  p.hull_mesh = spec.hull_mesh;
-  p.hull_mesh.length_panels = 35;
-  p.hull_mesh.girth_panels = 18;
-  p.length_m = spec.hull.length_m;
-  p.rho = spec.environment.water_density_kg_m3;
-  p.g = spec.environment.gravity_m_s2;
-  p.speed_m_s = spec.speed_m_s();
-  ASSERT_EQ(spec.loading.mass_source, MassSource::displacement_at_reference_draft);
-  p.mass_kg = p.rho * compute_hydrostatics(hull->mesh({}, Waterline{}, p.hull_mesh).mesh).volume_m3;
-  p.centre_of_gravity_body_m = spec.loading.centre_of_gravity_m;
-  const Equilibrium rest = find_equilibrium(*hull, p.hull_mesh, p.rho, p.g, p.mass_kg, p.centre_of_gravity_body_m);
-  ASSERT_TRUE(rest.converged);
-  p.static_attitude = rest.attitude;
-  p.reference_wetted_surface_m2 = rest.hydrostatics.wetted_surface_m2;
+  // 35 x 18 = 630 hull panels (the paper's 631); mass and floating position from that mesh.
+  const testing::LoadedCase s175 = testing::load_case("examples/s175.yaml", 35, 18);
+  const SteadyProblem& p = s175.problem;
   SteadyOptions options;
   options.grid.points_per_wavelength = 16;
 

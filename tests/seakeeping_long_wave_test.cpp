@@ -8,20 +8,16 @@
 #include <cmath>
 #include <iostream>
 
-#include "io/case_model.hpp"
 #include "motions/seakeeping_run.hpp"
-#include "support/test_paths.hpp"
+#include "support/case_problem.hpp"
 
 namespace seakeep {
 namespace {
 
 TEST(SeakeepingLongWave, S175HeadSeasFollowsTheWave) {
-  CaseFile spec = read_case_file(testing::source_dir() / "examples/s175.yaml");
-  spec.hull_mesh.length_panels = 30;
-  spec.hull_mesh.girth_panels = 10;
-  const CaseModel model = build_case_model(spec);
-  const Equilibrium rest = floating_position_at_rest(model);
-  const SteadyProblem problem = steady_problem_for(model, rest);
+  const testing::LoadedCase s175 = testing::load_case("examples/s175.yaml", 30, 10);
+  const CaseModel& model = s175.model;
+  const SteadyProblem& problem = s175.problem;
   SteadyOptions steady;
   steady.grid.points_per_wavelength = 8;
   SeakeepingOptions options;

@@ -6,9 +6,8 @@
 
 #include <iostream>
 
-#include "io/case_model.hpp"
 #include "motions/seakeeping_run.hpp"
-#include "support/test_paths.hpp"
+#include "support/case_problem.hpp"
 
 namespace seakeep {
 namespace {
@@ -16,12 +15,9 @@ namespace {
 real relative_difference(const Vec6c& a, const Vec6c& b) { return (a - b).norm() / b.norm(); }
 
 void expect_split_equals_whole(Variant variant) {
-  CaseFile spec = read_case_file(testing::source_dir() / "examples/wigley_classic.yaml");
-  spec.hull_mesh.length_panels = 16;
-  spec.hull_mesh.girth_panels = 4;
-  const CaseModel model = build_case_model(spec);
-  const Equilibrium rest = floating_position_at_rest(model);
-  const SteadyProblem problem = steady_problem_for(model, rest);
+  const testing::LoadedCase wigley = testing::load_case("examples/wigley_classic.yaml", 16, 4);
+  const CaseModel& model = wigley.model;
+  const SteadyProblem& problem = wigley.problem;
   SteadyOptions steady;
   steady.grid.points_per_wavelength = 6;
   steady.grid.cells_along_hull = 10;

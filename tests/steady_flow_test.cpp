@@ -7,6 +7,7 @@
 
 #include "geometry/hydrostatics.hpp"
 #include "geometry/wigley_hull.hpp"
+#include "steady/free_surface_condition.hpp"
 #include "steady/steady_solver.hpp"
 
 namespace seakeep {
@@ -85,6 +86,33 @@ TEST(SteadyFlow, IncludesTheStream) {
   const Influence f = s.flow->evaluate({3.0, 3.0, -1.0}, DerivativeSet::up_to(1));
   EXPECT_NEAR(f.gradient.x(), -s.problem.speed_m_s, 0.01 * s.problem.speed_m_s);
   EXPECT_NEAR(f.gradient.y(), 0.0, 0.01 * s.problem.speed_m_s);
+}
+
+}  // namespace
+}  // namespace seakeep
+
+namespace seakeep {
+namespace {
+
+// B of the unsteady free-surface condition needs d/dz of the combined condition
+// grad Phi . a_g; the closed form from the third derivatives must agree with a central
+// difference of the condition's value along z. Tolerance 1e-4 relative, as for the third
+// derivatives above: the hull panels' are central differences of their Hessians (measured
+// 2e-5).
+TEST(SteadyFlow, CombinedConditionZDerivativeAgreesWithADifference) {
+  const SteadyFlow& flow = *wigley_linear().flow;
+  const real g = 9.81, step = 1e-4;
+  for (const Vec3& x : probe_points()) {
+    const Influence f = flow.evaluate(x, DerivativeSet::up_to(3));
+    const Vec3 dz(0, 0, step);
+    const Influence up = flow.evaluate(x + dz, DerivativeSet::up_to(2));
+    const Influence down = flow.evaluate(x - dz, DerivativeSet::up_to(2));
+    const real difference = (combined_condition_value(up.gradient, up.hessian, g) -
+                             combined_condition_value(down.gradient, down.hessian, g)) /
+                            (2 * step);
+    const real closed_form = combined_condition_z_derivative(f.gradient, f.hessian, f.third, g);
+    EXPECT_NEAR(closed_form, difference, 1e-4 * std::abs(difference)) << x.transpose();
+  }
 }
 
 }  // namespace

@@ -329,17 +329,25 @@ SteadyOptions read_steady(const Value& v) {
   return steady;
 }
 
-SeakeepingSpec read_seakeeping(const Value& v, const HullSpec& hull) {
-  const Map m = v.map({"variants", "surge_correction"});
+/// Without a `seakeeping` section: the full variant, no surge correction, the propeller
+/// (unused then) at the stern, half the draft down.
+SeakeepingSpec default_seakeeping(const HullSpec& hull) {
   SeakeepingSpec spec;
   spec.surge.enabled = false;
   spec.propeller_m = Vec3(-0.5 * hull.length_m, 0, -0.5 * hull.draft_m);
+  return spec;
+}
+
+SeakeepingSpec read_seakeeping(const Value& v, const HullSpec& hull) {
+  const Map m = v.map({"variants", "surge_correction"});
+  SeakeepingSpec spec = default_seakeeping(hull);
   if (auto x = m.get("variants")) {
     spec.variants.clear();
+    // In the order of `choice` below.
+    constexpr Variant variants[] = {Variant::full, Variant::classical, Variant::fixed_attitude,
+                                    Variant::no_surge_correction};
     for (const Value& item : x->list(1)) {
-      const std::size_t k = item.choice({"full", "classical", "fixed_attitude", "no_surge_correction"});
-      const Variant variant = *variant_from_string(
-          std::string(std::array<std::string_view, 4>{"full", "classical", "fixed_attitude", "no_surge_correction"}[k]));
+      const Variant variant = variants[item.choice({"full", "classical", "fixed_attitude", "no_surge_correction"})];
       if (std::find(spec.variants.begin(), spec.variants.end(), variant) != spec.variants.end())
         item.fail(fmt::format("variant '{}' is listed twice", item.text()));
       spec.variants.push_back(variant);
@@ -418,12 +426,8 @@ CaseFile read_case_file(const std::filesystem::path& path) {
   if (auto waves = top.get("waves")) cf.waves = read_waves(*waves);
   if (auto numerics = top.get("numerics")) cf.hull_mesh = read_numerics(*numerics);
   if (auto steady = top.get("steady")) cf.steady = read_steady(*steady);
-  if (auto seakeeping = top.get("seakeeping")) {
-    cf.seakeeping = read_seakeeping(*seakeeping, cf.hull);
-  } else {
-    cf.seakeeping.surge.enabled = false;
-    cf.seakeeping.propeller_m = Vec3(-0.5 * cf.hull.length_m, 0, -0.5 * cf.hull.draft_m);
-  }
+  const auto seakeeping = top.get("seakeeping");
+  cf.seakeeping = seakeeping ? read_seakeeping(*seakeeping, cf.hull) : default_seakeeping(cf.hull);
   const auto outputs = top.get("outputs");
   cf.outputs = read_outputs(outputs ? &*outputs : nullptr, case_dir);
   return cf;

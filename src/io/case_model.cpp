@@ -6,10 +6,12 @@
 
 namespace seakeep {
 
-CaseModel build_case_model(const CaseFile& spec) {
+CaseModel build_case_model(const CaseFile& spec) { return build_case_model(spec, load_hull(spec.hull)); }
+
+CaseModel build_case_model(const CaseFile& spec, std::shared_ptr<const Hull> hull) {
   CaseModel model;
   model.spec = spec;
-  model.hull = load_hull(spec.hull);
+  model.hull = std::move(hull);
   model.reference_mesh = model.hull->mesh(Attitude{}, Waterline{}, spec.hull_mesh);
   model.reference = compute_hydrostatics(model.reference_mesh.mesh);
 

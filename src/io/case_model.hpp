@@ -14,7 +14,7 @@ namespace seakeep {
 
 struct CaseModel {
   CaseFile spec;
-  std::unique_ptr<Hull> hull;
+  std::shared_ptr<const Hull> hull;  ///< immutable, so models of one case may share it
   HullMesh reference_mesh;           ///< even keel at the reference draft, calm water
   Hydrostatics reference;            ///< of reference_mesh
   MassProperties mass;               ///< body frame
@@ -25,6 +25,8 @@ struct CaseModel {
 
 /// Reads the hull, meshes it at the reference draft and resolves the loading.
 CaseModel build_case_model(const CaseFile& spec);
+/// The same with a hull already read (a study that changes only the mesh options).
+CaseModel build_case_model(const CaseFile& spec, std::shared_ptr<const Hull> hull);
 
 /// The case's speed; InputError at the speed line (or the file) if it is not > 0.
 /// `why` ends the message: what needs the forward speed.

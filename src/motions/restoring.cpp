@@ -1,9 +1,9 @@
 #include "motions/restoring.hpp"
 
+#include "seakeeping/rigid_body_modes.hpp"
+
 namespace seakeep {
 namespace {
-
-Vec3 mirrored_y(const Vec3& v) { return {v.x(), -v.y(), v.z()}; }
 
 /// s_j . a_g at x for the six unit modes: translations e_j, rotations e_j x x
 /// ((e x x) . a = e . (x x a)).
@@ -25,9 +25,7 @@ void add_triangle(Mat6& r, const std::array<Vec3, 3>& t, const Vec3& panel_norma
   const Vec3 n = area_vector / area;
   for (int e = 0; e < 3; ++e) {
     const Vec3 x = 0.5 * (t[size_t(e)] + t[size_t((e + 1) % 3)]);
-    Vec6 normal;
-    normal << n, x.cross(n);
-    r += (rho * area / 3) * normal * displacement_along_acceleration(x, a).transpose();
+    r += (rho * area / 3) * generalised_normal(x, n) * displacement_along_acceleration(x, a).transpose();
   }
 }
 
@@ -45,8 +43,8 @@ Mat6 restoring_matrix(const UnsteadyDomain& d, const MassProperties& mass, Weigh
     for (const auto& t : d.hull.triangles(i)) {
       add_triangle(r, t, n, a, d.rho);
       if (d.half_domain)
-        add_triangle(r, {mirrored_y(t[0]), mirrored_y(t[2]), mirrored_y(t[1])}, mirrored_y(n),
-                     mirrored_y(a), d.rho);
+        add_triangle(r, {mirrored_in_y(t[0]), mirrored_in_y(t[2]), mirrored_in_y(t[1])}, mirrored_in_y(n),
+                     mirrored_in_y(a), d.rho);
     }
   }
   const Vec3 gravity_force(0, 0, -mass.mass_kg * d.g);

@@ -2,22 +2,18 @@
 
 #include <fmt/format.h>
 
-#include <chrono>
 #include <cmath>
 #include <map>
 #include <set>
 
 #include "core/errors.hpp"
+#include "core/stopwatch.hpp"
 #include "seakeeping/unsteady_domain.hpp"
 #include "seakeeping/wave_loads.hpp"
 
 namespace seakeep {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-real seconds_since(Clock::time_point start) {
-  return std::chrono::duration<real>(Clock::now() - start).count();
-}
 
 /// Variants that share a base flow share operators and wave loads.
 enum class BaseFlow { uniform, steady_free, steady_fixed };
@@ -100,8 +96,7 @@ SeakeepingRun run_seakeeping(const SteadyProblem& problem, const SteadyOptions& 
   for (const real mu : options.headings_deg) oblique = oblique || std::abs(std::sin(mu * pi / 180)) > 1e-9;
 
   struct Base {
-    std::optional<SteadySolution> steady;
-    std::optional<UnsteadyDomain> domain;
+    std::shared_ptr<const SteadySolution> steady;
     std::optional<WaveLoadSolver> solver;
     std::map<std::pair<size_t, size_t>, WaveLoads> loads;
     std::set<std::pair<size_t, size_t>> loads_skipped;  ///< counted once for the estimate
@@ -114,18 +109,19 @@ SeakeepingRun run_seakeeping(const SteadyProblem& problem, const SteadyOptions& 
     Base& b = bases[key];
     if (b.solver) return b;
     auto t = Clock::now();
+    UnsteadyDomain domain;
     if (key == BaseFlow::uniform) {
-      b.domain = classical_domain(problem, steady_options);
+      domain = classical_domain(problem, steady_options);
     } else {
       SteadyOptions so = steady_options;
       so.mode = SteadyMode::nonlinear;
       so.free_attitude = key == BaseFlow::steady_free;
       say(fmt::format("steady flow for the {} variant{}", to_string(v),
                       so.free_attitude ? " (free sinkage and trim)" : " (sinkage and trim suppressed)"));
-      b.steady = solve_steady(problem, so, [&](const SteadyIteration& it) {
+      b.steady = std::make_shared<const SteadySolution>(solve_steady(problem, so, [&](const SteadyIteration& it) {
         say(fmt::format("  steady step {:2d}  residual {:.3e}  R_w {:.4e} N  {:.2f} s", it.iteration,
                         it.residual, it.wave_resistance_N, it.total_s()));
-      });
+      }));
       run.steady_s += seconds_since(t);
       if (!b.steady->converged)
         throw ConvergenceError(fmt::format("the steady flow for the {} variant did not converge ({}); the "
@@ -133,19 +129,20 @@ SeakeepingRun run_seakeeping(const SteadyProblem& problem, const SteadyOptions& 
                                            to_string(v), b.steady->message));
       say(fmt::format("  {}: sinkage {:+.4f} m, trim {:+.4f} deg", b.steady->message,
                       b.steady->dynamic_sinkage_m(), b.steady->dynamic_trim_rad() * 180 / pi));
-      b.domain = steady_domain(*b.steady);
+      domain = steady_domain(*b.steady);
     }
-    if (options.whole_domain) b.domain = whole_domain(*b.domain);
-    for (const std::string& w : check_unsteady_grid(b.domain->surface_spacing_m, U, g, options.omegas_rad_s,
+    if (options.whole_domain) domain = whole_domain(domain);
+    for (const std::string& w : check_unsteady_grid(domain.grid.spacing_m(), U, g, options.omegas_rad_s,
                                                     options.headings_deg))
       run.warnings.push_back(fmt::format("{} variant: {}", to_string(v), w));
     t = Clock::now();
-    const Vec3 propeller = b.domain->attitude.to_earth(options.propeller_m);
-    b.solver.emplace(*b.domain, oblique || options.whole_domain, propeller);
+    const Vec3 propeller = domain.attitude.to_earth(options.propeller_m);
+    b.solver.emplace(std::move(domain), oblique || options.whole_domain, propeller);
     b.assembly_s = seconds_since(t);
     run.assembly_s += b.assembly_s;
     say(fmt::format("{} variant: operators for {} hull panels and {} free-surface points assembled in {:.1f} s",
-                    to_string(v), b.domain->hull.panel_count(), b.domain->surface_points.size(), b.assembly_s));
+                    to_string(v), b.solver->domain().hull.panel_count(), b.solver->domain().surface_points.size(),
+                    b.assembly_s));
     return b;
   };
 
@@ -164,15 +161,16 @@ SeakeepingRun run_seakeeping(const SteadyProblem& problem, const SteadyOptions& 
 
   for (Variant v : options.variants) {
     Base& b = base_for(v);
+    const UnsteadyDomain& domain = b.solver->domain();
     VariantSetup setup;
     setup.variant = v;
-    setup.description = b.domain->description;
+    setup.description = domain.description;
     setup.steady = b.steady;
-    setup.hull_panels = b.domain->hull.panel_count();
-    setup.surface_points = Index(b.domain->surface_points.size());
-    setup.surface_spacing_m = b.domain->surface_spacing_m;
-    setup.mass = body_mass.in_earth_frame(b.domain->attitude);
-    setup.restoring = restoring_matrix(*b.domain, setup.mass,
+    setup.hull_panels = domain.hull.panel_count();
+    setup.surface_points = Index(domain.surface_points.size());
+    setup.surface_spacing_m = domain.grid.spacing_m();
+    setup.mass = body_mass.in_earth_frame(domain.attitude);
+    setup.restoring = restoring_matrix(domain, setup.mass,
                                        v == Variant::fixed_attitude ? WeightTerms::general : WeightTerms::equilibrium);
     setup.assembly_s = b.assembly_s;
     b.assembly_s = 0;

@@ -3,6 +3,7 @@
 // frequency (method.md sec. 1, 6). Variants that share a base flow share its operators
 // and wave loads.
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -51,7 +52,8 @@ struct FrequencyResult {
 struct VariantSetup {
   Variant variant = Variant::full;
   std::string description;
-  std::optional<SteadySolution> steady;  ///< empty for classical
+  /// Shared by the variants of one base flow (full and no_surge_correction); null for classical.
+  std::shared_ptr<const SteadySolution> steady;
   Index hull_panels = 0, surface_points = 0;  ///< on the half
   real surface_spacing_m = 0;
   Mat6 restoring = Mat6::Zero();     ///< about the origin, force = restoring * u

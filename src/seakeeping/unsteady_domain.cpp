@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "kernels/source_sets.hpp"
+#include "seakeeping/rigid_body_modes.hpp"
 #include "steady/free_surface_condition.hpp"
 
 namespace seakeep {
@@ -23,9 +24,9 @@ void integrate_steady_pressure(UnsteadyDomain& d) {
     d.steady_force_N += f;
     d.steady_moment_N_m += c.cross(f);
     if (d.half_domain) {
-      const Vec3 fm(f.x(), -f.y(), f.z()), cm(c.x(), -c.y(), c.z());
+      const Vec3 fm = mirrored_in_y(f);
       d.steady_force_N += fm;
-      d.steady_moment_N_m += cm.cross(fm);
+      d.steady_moment_N_m += mirrored_in_y(c).cross(fm);
     }
   }
 }
@@ -34,13 +35,14 @@ Mat3 mirror_tensor(const Mat3& h) {
   const Mat3 s = Vec3(1, -1, 1).asDiagonal();
   return s * h * s;
 }
-Vec3 mirror(const Vec3& v) { return {v.x(), -v.y(), v.z()}; }
 
 }  // namespace
 
 UnsteadyDomain classical_domain(const SteadyProblem& problem, const SteadyOptions& options) {
-  if (!(problem.speed_m_s >= 0))
-    throw std::invalid_argument(fmt::format("unsteady problem: the speed must be >= 0, got {} m/s",
+  // The grid is sized from the Kelvin wavelength, and the staggered radiation condition
+  // needs tau > 0.25: both need a forward speed.
+  if (!(problem.speed_m_s > 0))
+    throw std::invalid_argument(fmt::format("unsteady problem: the speed must be > 0, got {} m/s",
                                             problem.speed_m_s));
   if (!problem.hull) throw std::invalid_argument("unsteady problem: no hull");
   UnsteadyDomain d;
@@ -54,14 +56,11 @@ UnsteadyDomain classical_domain(const SteadyProblem& problem, const SteadyOption
   const std::vector<Vec3> points = panels.collocation_points();
   for (const Vec3& p : points)
     d.hull_flow.push_back({Vec3(-problem.speed_m_s, 0, 0), Mat3::Zero(), -problem.rho * problem.g * p.z()});
-  // At zero speed the grid is sized as at a speed whose Kelvin wave the grid resolves;
-  // the caller (the run) gives the spacing its frequencies need through `options`.
   d.grid = free_surface_grid_for(problem, options);
   const std::vector<real> flat(size_t(d.grid.size()), 0.0);
   d.surface_points = d.grid.collocation_points(flat);
   d.source_points = d.grid.source_points(flat);
   d.surface_flow.assign(d.surface_points.size(), FreeSurfaceBaseFlow{Vec3(-problem.speed_m_s, 0, 0), Mat3::Zero(), 0});
-  d.surface_spacing_m = d.grid.spacing_m();
   integrate_steady_pressure(d);
   return d;
 }
@@ -111,20 +110,14 @@ UnsteadyDomain steady_domain(const SteadySolution& steady, real hull_offset_frac
   d.grid = steady.grid;
   d.surface_points = d.grid.collocation_points(steady.elevation_m);
   d.source_points = d.grid.source_points(steady.elevation_m);
-  d.surface_spacing_m = d.grid.spacing_m();
   const std::vector<Influence> surface_values = flow.evaluate(d.surface_points, {false, true, true, true});
   const real g = problem.g;
   for (const Influence& f : surface_values) {
     FreeSurfaceBaseFlow b;
     b.velocity = f.gradient;
     b.hessian = f.hessian;
-    // d/dz (V . H V + g V_z) = 2 (H e_z) . (H V) + V_i T_ijz V_j + g H_zz.
-    const Vec3 a = f.hessian * f.gradient;
-    real vtv = 0;
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) vtv += f.gradient[i] * f.third[size_t(third_index(i, j, 2))] * f.gradient[j];
-    const real d_dz = 2 * f.hessian.col(2).dot(a) + vtv + g * f.hessian(2, 2);
-    b.b = steady_b_coefficient(d_dz, f.gradient, f.hessian, g);
+    b.b = steady_b_coefficient(combined_condition_z_derivative(f.gradient, f.hessian, f.third, g), f.gradient,
+                               f.hessian, g);
     d.surface_flow.push_back(b);
   }
   integrate_steady_pressure(d);
@@ -146,19 +139,19 @@ UnsteadyDomain whole_domain(const UnsteadyDomain& half) {
     // the panel splits along the same diagonal 0-2 as its original (exact integrals over
     // a warped panel depend on the diagonal).
     std::array<Vec3, 4> p;
-    for (int c = 0; c < 4; ++c) p[size_t(c)] = mirror(half.hull.vertex(i, (4 - c) % 4));
+    for (int c = 0; c < 4; ++c) p[size_t(c)] = mirrored_in_y(half.hull.vertex(i, (4 - c) % 4));
     polygons.push_back(p);
   }
   d.hull = panel_mesh_from_polygons(polygons, Symmetry::none);
   if (d.hull.panel_count() != 2 * half.hull.panel_count())
     throw std::logic_error("whole_domain: mirrored hull lost panels");
   for (const HullBaseFlow& f : half.hull_flow)
-    d.hull_flow.push_back({mirror(f.velocity), mirror_tensor(f.hessian), f.pressure_Pa});
+    d.hull_flow.push_back({mirrored_in_y(f.velocity), mirror_tensor(f.hessian), f.pressure_Pa});
   for (size_t i = 0; i < half.surface_points.size(); ++i) {
-    d.surface_points.push_back(mirror(half.surface_points[i]));
-    d.source_points.push_back(mirror(half.source_points[i]));
+    d.surface_points.push_back(mirrored_in_y(half.surface_points[i]));
+    d.source_points.push_back(mirrored_in_y(half.source_points[i]));
     const FreeSurfaceBaseFlow& f = half.surface_flow[i];
-    d.surface_flow.push_back({mirror(f.velocity), mirror_tensor(f.hessian), f.b});
+    d.surface_flow.push_back({mirrored_in_y(f.velocity), mirror_tensor(f.hessian), f.b});
   }
   return d;
 }

@@ -35,7 +35,6 @@ struct UnsteadyDomain {
   std::vector<Vec3> surface_points;      ///< collocation points on the steady surface
   std::vector<Vec3> source_points;       ///< raised, staggered point sources
   std::vector<FreeSurfaceBaseFlow> surface_flow;  ///< one per collocation point
-  real surface_spacing_m = 0;      ///< along x
   FreeSurfaceGrid grid;            ///< the half grid (kept for outputs)
   Vec3 steady_force_N = Vec3::Zero();   ///< -int p0 n dS over the whole hull
   Vec3 steady_moment_N_m = Vec3::Zero();  ///< -int p0 (x cross n) dS, about the origin

@@ -2,11 +2,6 @@
 
 namespace seakeep {
 
-std::size_t unsteady_operator_bytes(const UnsteadyDomain& domain) {
-  const std::size_t n = std::size_t(domain.hull.panel_count()) + domain.surface_points.size();
-  return 6 * n * n * sizeof(real);
-}
-
 UnsteadyOperator assemble_unsteady_operator(const UnsteadyDomain& domain, ImageSystem images) {
   UnsteadyOperator op;
   op.images = images;

@@ -32,7 +32,4 @@ struct UnsteadyOperator {
 
 UnsteadyOperator assemble_unsteady_operator(const UnsteadyDomain& domain, ImageSystem images);
 
-/// Bytes assemble_unsteady_operator takes for this domain (six real N x N matrices at most).
-std::size_t unsteady_operator_bytes(const UnsteadyDomain& domain);
-
 }  // namespace seakeep

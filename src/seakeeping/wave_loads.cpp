@@ -1,24 +1,14 @@
 #include "seakeeping/wave_loads.hpp"
 
-#include <chrono>
 #include <cmath>
 #include <stdexcept>
+
+#include "core/stopwatch.hpp"
+#include "seakeeping/rigid_body_modes.hpp"
 
 namespace seakeep {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-real seconds_since(Clock::time_point start) {
-  return std::chrono::duration<real>(Clock::now() - start).count();
-}
-
-Vec6 generalised_normal(const Vec3& x, const Vec3& n) {
-  Vec6 g;
-  g << n, x.cross(n);
-  return g;
-}
-
-Vec3 mirrored_y(const Vec3& v) { return {v.x(), -v.y(), v.z()}; }
 
 /// One symmetry class: which modes it carries and which part of the wave.
 struct SymmetryClass {
@@ -40,8 +30,8 @@ Vec6 m_terms(const Vec3& x, const Vec3& n, const HullBaseFlow& base) {
 
 real encounter_tau(real omega_e, real speed_m_s, real g) { return omega_e * speed_m_s / g; }
 
-WaveLoadSolver::WaveLoadSolver(const UnsteadyDomain& domain, bool antisymmetric, Vec3 propeller_m)
-    : domain_(domain), propeller_m_(std::move(propeller_m)) {
+WaveLoadSolver::WaveLoadSolver(UnsteadyDomain domain, bool antisymmetric, Vec3 propeller_m)
+    : domain_(std::move(domain)), propeller_m_(std::move(propeller_m)) {
   for (Index i = 0; i < domain_.hull.panel_count(); ++i) wetted_surface_m2_ += domain_.hull.areas()[size_t(i)];
   if (domain_.half_domain) {
     wetted_surface_m2_ *= 2;
@@ -50,6 +40,15 @@ WaveLoadSolver::WaveLoadSolver(const UnsteadyDomain& domain, bool antisymmetric,
   } else {
     symmetric_ = assemble_unsteady_operator(domain_, ImageSystem::none());
   }
+  const PanelSources hull(domain_.hull, symmetric_.images);
+  const PointSources surface(domain_.source_points, symmetric_.images);
+  const DerivativeSet gradient_only{false, true, false, false};
+  const Index nh = symmetric_.hull_count;
+  propeller_row_.resize(symmetric_.size());
+  for (Index j = 0; j < nh; ++j)
+    propeller_row_[j] = hull.influence(j, propeller_m_, gradient_only, false).gradient.x();
+  for (Index j = 0; j < symmetric_.surface_count; ++j)
+    propeller_row_[nh + j] = surface.influence(j, propeller_m_, gradient_only, false).gradient.x();
 }
 
 WaveLoads WaveLoadSolver::solve(const IncidentWave& wave) const {
@@ -57,7 +56,6 @@ WaveLoads WaveLoadSolver::solve(const IncidentWave& wave) const {
   const real U = d.speed_m_s, rho = d.rho;
   WaveLoads out;
   out.wave = wave;
-  out.speed_m_s = U;
   out.omega_e = wave.encounter_frequency(U);
   out.tau = encounter_tau(out.omega_e, U, d.g);
   const real omega_e = out.omega_e;
@@ -89,12 +87,13 @@ WaveLoads WaveLoadSolver::solve(const IncidentWave& wave) const {
     const Vec3& n = symmetric_.hull_normals[size_t(k)];
     const Vec3& v = d.hull_flow[size_t(k)].velocity;
     auto add = [&](const Vec3& xp, const Vec3& np, const Vec3& vp) {
-      const complex p = -rho * (i * omega_e * wave.potential(xp) + vp.cast<complex>().dot(wave.gradient(xp)));
+      const Eigen::Vector3cd gradient = wave.gradient(xp);
+      const complex p = -rho * (i * omega_e * wave.potential(xp) + vp.cast<complex>().dot(gradient));
       out.incident_force += (-p * area[size_t(k)]) * generalised_normal(xp, np).cast<complex>();
-      out.orbital_velocity += wave.gradient(xp).x() * area[size_t(k)];
+      out.orbital_velocity += gradient.x() * area[size_t(k)];
     };
     add(x, n, v);
-    if (d.half_domain) add(mirrored_y(x), mirrored_y(n), mirrored_y(v));
+    if (d.half_domain) add(mirrored_in_y(x), mirrored_in_y(n), mirrored_in_y(v));
   }
   out.orbital_velocity /= wetted_surface_m2_;
   out.propeller_inflow = wave.gradient(propeller_m_).x();
@@ -146,7 +145,7 @@ WaveLoads WaveLoadSolver::solve(const IncidentWave& wave) const {
         force += (-p * area[size_t(k)]) * generalised_normal(x, n).cast<complex>();
         if (c.parity != 0)
           force += (-real(c.parity) * p * area[size_t(k)]) *
-                   generalised_normal(mirrored_y(x), mirrored_y(n)).cast<complex>();
+                   generalised_normal(mirrored_in_y(x), mirrored_in_y(n)).cast<complex>();
       }
       if (col < columns - 1)
         out.radiation_force.col(c.modes[size_t(col)]) = force;
@@ -154,18 +153,7 @@ WaveLoads WaveLoadSolver::solve(const IncidentWave& wave) const {
         out.diffraction_force += force;
     }
     // The diffracted wave's x-velocity at the propeller (on y = 0 only the y-even part).
-    if (c.parity >= 0) {
-      const PanelSources hull(d.hull, op.images);
-      const PointSources surface(d.source_points, op.images);
-      const DerivativeSet gradient_only{false, true, false, false};
-      complex u = 0;
-      for (Index j = 0; j < nh; ++j)
-        u += strengths(j, columns - 1) * hull.influence(j, propeller_m_, gradient_only, false).gradient.x();
-      for (Index j = 0; j < op.surface_count; ++j)
-        u += strengths(nh + j, columns - 1) *
-             surface.influence(j, propeller_m_, gradient_only, false).gradient.x();
-      out.propeller_inflow += u;
-    }
+    if (c.parity >= 0) out.propeller_inflow += propeller_row_.cast<complex>().dot(strengths.col(columns - 1));
     out.timings.forces_s += seconds_since(t);
   }
   return out;

@@ -22,7 +22,6 @@ struct WaveLoadTimings {
 /// with time factor exp(+i omega_e t); modes surge, sway, heave, roll, pitch, yaw.
 struct WaveLoads {
   IncidentWave wave;
-  real speed_m_s = 0;
   real omega_e = 0;
   real tau = 0;
   /// Column j: the force of the radiation pressure -rho (i omega_e + V . grad) phi_j for
@@ -46,7 +45,7 @@ class WaveLoadSolver {
  public:
   /// `antisymmetric`: assemble the antisymmetric class too (needed unless every heading
   /// is 0 or 180 deg). A whole-domain `domain` has a single class with all modes.
-  WaveLoadSolver(const UnsteadyDomain& domain, bool antisymmetric, Vec3 propeller_m);
+  WaveLoadSolver(UnsteadyDomain domain, bool antisymmetric, Vec3 propeller_m);
 
   const UnsteadyDomain& domain() const { return domain_; }
   /// One incident wave; the antisymmetric class is solved only for oblique headings.
@@ -58,6 +57,10 @@ class WaveLoadSolver {
   real wetted_surface_m2_ = 0;
   UnsteadyOperator symmetric_;
   std::optional<UnsteadyOperator> antisymmetric_;
+  /// d/dx at the propeller of each unit source of the symmetric (or whole-domain) class:
+  /// the diffracted inflow is this row times the strengths. On y = 0 the antisymmetric
+  /// class adds nothing.
+  DenseVector propeller_row_;
 };
 
 /// tau = omega_e U / g.

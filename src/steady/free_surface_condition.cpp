@@ -24,6 +24,14 @@ real combined_condition_value(const Vec3& velocity, const Mat3& hessian, real g)
   return velocity.dot(hessian * velocity) + g * velocity.z();
 }
 
+real combined_condition_z_derivative(const Vec3& velocity, const Mat3& hessian,
+                                     const ThirdDerivatives& third, real g) {
+  real vtv = 0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) vtv += velocity[i] * third[size_t(third_index(i, j, 2))] * velocity[j];
+  return 2 * hessian.col(2).dot(hessian * velocity) + vtv + g * hessian(2, 2);
+}
+
 real steady_b_coefficient(real d_combined_dz, const Vec3& velocity, const Mat3& hessian, real g) {
   const real a_gz = g + (hessian * velocity).z();
   return -d_combined_dz / a_gz;

@@ -4,6 +4,7 @@
 #include <array>
 
 #include "core/types.hpp"
+#include "kernels/influence.hpp"
 
 namespace seakeep {
 
@@ -39,6 +40,11 @@ LinearisedFreeSurfaceCondition linearise_free_surface_condition(const OldFlowAtP
 /// The combined condition's value grad Phi . a_g = V . H V + g V_z: zero on the exact
 /// surface. Its z-derivative gives B_s.
 real combined_condition_value(const Vec3& velocity, const Mat3& hessian, real g);
+
+/// d/dz of combined_condition_value from the third derivatives T of Phi:
+/// 2 (H e_z) . (H V) + V_i T_ijz V_j + g H_zz.
+real combined_condition_z_derivative(const Vec3& velocity, const Mat3& hessian,
+                                     const ThirdDerivatives& third, real g);
 
 /// B_s = -(1 / a_g,z) d/dz (grad Phi . a_g), a_g,z = g + (H V)_z.
 real steady_b_coefficient(real d_combined_dz, const Vec3& velocity, const Mat3& hessian, real g);

@@ -3,11 +3,11 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <stdexcept>
 
 #include "bem/dense_lu.hpp"
+#include "core/stopwatch.hpp"
 #include "geometry/hydrostatics.hpp"
 #include "kernels/assembly.hpp"
 #include "steady/free_surface_condition.hpp"
@@ -15,10 +15,6 @@
 namespace seakeep {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-real seconds_since(Clock::time_point start) {
-  return std::chrono::duration<real>(Clock::now() - start).count();
-}
 
 /// The hull's waterline in the plane, for the free-surface grid's inner edge.
 std::vector<Vec2> waterline_in_plane(const HullMesh& mesh) {

@@ -29,6 +29,7 @@
 #include "geometry/hydrostatics.hpp"
 #include "geometry/wigley_hull.hpp"
 #include "io/case_file.hpp"
+#include "io/case_model.hpp"
 #include "io/hull_loader.hpp"
 #include "steady/steady_solver.hpp"
 #include "support/michell_integral.hpp"
@@ -235,7 +236,7 @@ real michell_cw(const WigleyCase& c, real froude) {
 
 struct S175Case {
   CaseFile spec;
-  std::unique_ptr<Hull> hull;
+  std::shared_ptr<const Hull> hull;  ///< read once, shared by every grid level
 };
 
 S175Case load_s175() {
@@ -245,42 +246,15 @@ S175Case load_s175() {
   return c;
 }
 
-/// The mass the case file means, as src/app/case_model.cpp computes it: for
-/// displacement_at_reference_draft, rho times the volume of the hull meshed even keel to z = 0
-/// with the mesh options in use (so the hull at rest floats at its reference draft).
-real case_mass_kg(const CaseFile& spec, const Hull& hull, const HullMeshOptions& mesh) {
-  const real rho = spec.environment.water_density_kg_m3;
-  switch (spec.loading.mass_source) {
-    case MassSource::mass_kg: return spec.loading.mass_value;
-    case MassSource::displaced_volume_m3: return rho * spec.loading.mass_value;
-    case MassSource::displacement_at_reference_draft:
-      return rho * compute_hydrostatics(hull.mesh(Attitude{}, Waterline{}, mesh).mesh).volume_m3;
-  }
-  throw std::logic_error("unknown mass source");
-}
-
 /// The S-175 steady problem with `length_panels` x `girth_panels` hull panels (the case's
-/// clustering), starting from the static floating position the same mesh gives; the Cw
-/// reference area is that position's wetted surface.
+/// clustering): mass and static floating position from that mesh, as the commands make
+/// them (io/case_model.hpp); the Cw reference area is that position's wetted surface.
 SteadyProblem s175_problem(const S175Case& c, int length_panels, int girth_panels) {
-  const CaseFile& spec = c.spec;
-  SteadyProblem p;
-  p.hull = c.hull.get();
-  p.hull_mesh = spec.hull_mesh;
-  p.hull_mesh.length_panels = length_panels;
-  p.hull_mesh.girth_panels = girth_panels;
-  p.length_m = spec.hull.length_m;
-  p.speed_m_s = spec.speed_m_s();
-  p.rho = spec.environment.water_density_kg_m3;
-  p.g = spec.environment.gravity_m_s2;
-  p.mass_kg = case_mass_kg(spec, *c.hull, p.hull_mesh);
-  p.centre_of_gravity_body_m = spec.loading.centre_of_gravity_m;
-  const Equilibrium rest =
-      find_equilibrium(*c.hull, p.hull_mesh, p.rho, p.g, p.mass_kg, p.centre_of_gravity_body_m);
-  if (!rest.converged) throw std::runtime_error("S-175: the floating position at rest was not found");
-  p.static_attitude = rest.attitude;
-  p.reference_wetted_surface_m2 = rest.hydrostatics.wetted_surface_m2;
-  return p;
+  CaseFile spec = c.spec;
+  spec.hull_mesh.length_panels = length_panels;
+  spec.hull_mesh.girth_panels = girth_panels;
+  const CaseModel model = build_case_model(spec, c.hull);
+  return steady_problem_for(model, floating_position_at_rest(model));  // the hull outlives model
 }
 
 /// Free-surface cells the solver will make for this problem at `points_per_wavelength`
