@@ -8,7 +8,7 @@
 #   - the runs' outputs into build/validation-seakeeping/wigley3_journee_fn0{20,30}/,
 #     tables into validation/results/seakeeping/wigley3_*.csv, figures into
 #     docs/figures/seakeeping_wigley3_*.png (matplotlib from Debian's /usr/bin/python3).
-# Running time: not measured yet.
+# Running time: about 1.5 min once built (Fn 0.3 run 21 s, Fn 0.2 run 38 s).
 #
 # Usage: scripts/validate-seakeeping.sh
 set -euo pipefail
@@ -35,7 +35,15 @@ cmake --build build -j"$(nproc)" --target seakeep_cli   # the program ./build/se
 # no relative paths that matter (analytic hull; -o overrides outputs.directory).
 fn020=$(mktemp "${TMPDIR:-/tmp}/wigley3_journee_fn020.XXXXXX.yaml")
 trap 'rm -f "$fn020"' EXIT
-sed -e 's/^\(  froude: \)0\.3\([^0-9]\|$\)/\10.2\2/' -e 's/^\(name: .*\)Fn 0\.3/\1Fn 0.2/' "$case_file" >"$fn020"
+# At Fn 0.2 the Kelvin wave of this 3 m model is 0.75 m: the default 15 cells per
+# wavelength would give about 4000 free-surface points, beyond the dense solver's budget
+# here; 10 cells (1800 points) still resolve the incident waves (lambda/L >= 0.8) with 30+.
+sed -e 's/^\(  froude: \)0\.3\([^0-9]\|$\)/\10.2\2/' -e 's/^\(name: .*\)Fn 0\.3/\1Fn 0.2/' \
+  -e 's/^  attitude: free$/  attitude: free\n  free_surface:\n    points_per_wavelength: 10/' "$case_file" >"$fn020"
+if ! grep -q '^    points_per_wavelength: 10$' "$fn020"; then
+  echo "$0: could not set the Fn 0.2 grid in a copy of $case_file (is 'steady: attitude: free' still there?)" >&2
+  exit 1
+fi
 if [[ $(grep -c '^  froude: 0\.2\([^0-9]\|$\)' "$fn020") -ne 1 ]]; then
   echo "$0: could not set 'froude: 0.2' in a copy of $case_file (is its speed still 'froude: 0.3'?)" >&2
   exit 1
