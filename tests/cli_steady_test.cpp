@@ -52,6 +52,13 @@ TEST(CliSteady, WigleyExampleConvergesAndWritesItsResults) {
   EXPECT_GT(j["sinkage_m"].get<double>(), 0);
   EXPECT_EQ(j["residual_history"].size(), j["iterations"].get<size_t>());
   EXPECT_LE(j["iterations"].get<int>(), 10);
+  // The Kelvin step is linearised about the uniform stream (a_z = 0); the converged Wigley
+  // stays clear of breaking (a_z = -g/2) at every later step.
+  EXPECT_EQ(j["history"][0]["min_vertical_acceleration_m_s2"].get<double>(), 0.0);
+  for (const auto& step : j["history"]) {
+    EXPECT_LE(step["min_vertical_acceleration_m_s2"].get<double>(), 0.0);
+    EXPECT_GT(step["min_vertical_acceleration_m_s2"].get<double>(), -0.5 * 9.81);
+  }
 
   const std::string profile = read_all(out / "wave_profile.csv");
   EXPECT_NE(profile.find("\nx_m,zeta_m\n"), std::string::npos);

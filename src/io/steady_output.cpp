@@ -63,6 +63,7 @@ json steady_summary_json(const SteadySolution& s) {
                        {"sinkage_m", it.attitude.sinkage_m - s.problem.static_attitude.sinkage_m},
                        {"trim_deg", (it.attitude.trim_rad - s.problem.static_attitude.trim_rad) * rad_to_deg},
                        {"wave_resistance_N", it.wave_resistance_N},
+                       {"min_vertical_acceleration_m_s2", it.min_vertical_acceleration_m_s2},
                        {"regrid_s", it.regrid_s},
                        {"assembly_s", it.assembly_s},
                        {"factorisation_s", it.factorisation_s},

@@ -281,7 +281,9 @@ SteadySolution solve_steady(const SteadyProblem& problem, const SteadyOptions& o
     std::vector<real> zeta_new(zeta.size());
     for (size_t i = 0; i < zeta.size(); ++i) {
       const real residual = g * zeta[i] + 0.5 * at_surface[i].gradient.squaredNorm() - 0.5 * U * U;
-      const real slope = std::max(0.5 * g, g + (old[i].hessian * old[i].velocity).z());
+      const real a_z = (old[i].hessian * old[i].velocity).z();
+      step.min_vertical_acceleration_m_s2 = std::min(step.min_vertical_acceleration_m_s2, a_z);
+      const real slope = std::max(0.5 * g, g + a_z);
       zeta_new[i] = zeta[i] - residual / slope;
     }
     HullLoads loads = hull_loads(new_flow, hull_points, U, rho, g);

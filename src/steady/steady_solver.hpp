@@ -60,6 +60,10 @@ struct SteadyIteration {
   real residual = 0;                ///< the largest change over the linear max elevation
   Attitude attitude;                ///< the floating position this step was solved at
   real wave_resistance_N = 0;
+  /// The most negative vertical acceleration a_z of the flow this step was linearised
+  /// about, over the free surface (0 for the Kelvin step): a Stokes wave breaks at
+  /// a_z = -g/2, where the steady problem has no solution (docs/free-surface.md).
+  real min_vertical_acceleration_m_s2 = 0;
   real regrid_s = 0, assembly_s = 0, factorisation_s = 0, evaluation_s = 0;
   real total_s() const { return regrid_s + assembly_s + factorisation_s + evaluation_s; }
 };
