@@ -144,6 +144,30 @@ TEST_P(NonlinearWigley, ConvergesInAtMostTenStepsWithSinkageAndTrim) {
 
 INSTANTIATE_TEST_SUITE_P(FroudeNumbers, NonlinearWigley, ::testing::Values(0.25, 0.30, 0.35));
 
+TEST(SteadySolver, FadingToTheKelvinConditionBeforeTheOutflowLetsAFineGridConverge) {
+  // Fn 0.40 on 25 cells per wavelength and 50 along the hull: the nonlinear terms feed on
+  // the near field of the source sheet's cut at the downstream edge and, without the fade,
+  // the iteration diverges within three steps. With the default fade (one Kelvin
+  // wavelength) it converges, to the default grid's sinkage within 5 %.
+  WigleyCase c = classic_wigley(0.40);
+  SteadyOptions fine;
+  fine.grid.points_per_wavelength = 25;
+  fine.grid.cells_along_hull = 50;
+  const SteadySolution faded = solve(c, fine);
+  const SteadySolution coarse = solve(c, SteadyOptions{});
+  fine.outflow_fade_wavelengths = 0;
+  fine.max_iterations = 4;
+  const SteadySolution cut = solve(c, fine);
+  std::cout << "Fn 0.40, 25 cells per wavelength: with the fade " << faded.message << " (Cw "
+            << faded.wave_resistance_coefficient << ", sinkage/L " << faded.dynamic_sinkage_m()
+            << "; default grid " << coarse.dynamic_sinkage_m() << "); without: " << cut.message << "\n";
+  ASSERT_TRUE(faded.converged) << faded.message;
+  EXPECT_LE(faded.history.size(), 10u);
+  EXPECT_NEAR(faded.dynamic_sinkage_m(), coarse.dynamic_sinkage_m(), 0.05 * coarse.dynamic_sinkage_m());
+  EXPECT_FALSE(cut.converged);
+  EXPECT_NE(cut.message.find("diverged"), std::string::npos) << cut.message;
+}
+
 TEST(SteadySolver, FixedAttitudeKeepsTheFloatingPositionAtRest) {
   WigleyCase c = classic_wigley(0.3);
   SteadyOptions options;

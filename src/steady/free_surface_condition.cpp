@@ -1,5 +1,7 @@
 #include "steady/free_surface_condition.hpp"
 
+#include <algorithm>
+
 namespace seakeep {
 
 real LinearisedFreeSurfaceCondition::apply(const Vec3& gradient, const Mat3& hessian) const {
@@ -18,6 +20,22 @@ LinearisedFreeSurfaceCondition linearise_free_surface_condition(const OldFlowAtP
   const real stream_term = (2 * a + old.b_s * v).x() * (-speed_m_s);
   c.rhs = 2 * a.dot(v) + old.b_s * (v.squaredNorm() - old.dynamic_residual) - stream_term;
   return c;
+}
+
+OldFlowAtPoint faded_toward_stream(const OldFlowAtPoint& old, real weight, real speed_m_s) {
+  const Vec3 stream(-speed_m_s, 0, 0);
+  OldFlowAtPoint faded;
+  faded.velocity = stream + weight * (old.velocity - stream);
+  faded.hessian = weight * old.hessian;
+  faded.b_s = weight * old.b_s;
+  faded.dynamic_residual = weight * old.dynamic_residual;
+  return faded;
+}
+
+real outflow_fade_weight(real d, real length) {
+  if (!(length > 0)) return 1;
+  const real t = std::clamp(d / length, 0.0, 1.0);
+  return t * t * (3 - 2 * t);
 }
 
 real combined_condition_value(const Vec3& velocity, const Mat3& hessian, real g) {

@@ -37,6 +37,15 @@ struct OldFlowAtPoint {
 LinearisedFreeSurfaceCondition linearise_free_surface_condition(const OldFlowAtPoint& old,
                                                                  real speed_m_s, real g);
 
+/// The old flow blended toward the uniform stream (-U, 0, 0): weight 1 keeps it, 0 gives
+/// the uniform stream, whose linearised condition is the Kelvin condition. For the fade
+/// before the downstream edge (SteadyOptions::outflow_fade_wavelengths).
+OldFlowAtPoint faded_toward_stream(const OldFlowAtPoint& old, real weight, real speed_m_s);
+
+/// The fade's weight at distance `d` from the downstream edge over a zone `length` long:
+/// 0 at the edge, 1 from `length` on, smooth (C1) in between; 1 everywhere if length <= 0.
+real outflow_fade_weight(real d, real length);
+
 /// The combined condition's value grad Phi . a_g = V . H V + g V_z: zero on the exact
 /// surface. Its z-derivative gives B_s.
 real combined_condition_value(const Vec3& velocity, const Mat3& hessian, real g);

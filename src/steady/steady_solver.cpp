@@ -253,9 +253,16 @@ SteadySolution solve_steady(const SteadyProblem& problem, const SteadyOptions& o
     const std::vector<Vec3> hull_normals = hull.collocation_normals();
     const std::vector<OldFlowAtPoint> old = old_flow_at(flow, previous_points, previous_values, points,
                                                         zeta, z_step, U, g, options.consistent_linearisation);
+    // Before the downstream edge the condition fades to the Kelvin condition (the first
+    // step is that already).
+    const real x_outflow = grid.centre(0, 0).x();
+    const real fade_length = options.outflow_fade_wavelengths * wavelength;
     std::vector<LinearisedFreeSurfaceCondition> conditions;
     conditions.reserve(old.size());
-    for (const auto& o : old) conditions.push_back(linearise_free_surface_condition(o, U, g));
+    for (size_t i = 0; i < old.size(); ++i) {
+      const real weight = outflow_fade_weight(points[i].x() - x_outflow, fade_length);
+      conditions.push_back(linearise_free_surface_condition(faded_toward_stream(old[i], weight, U), U, g));
+    }
     step.regrid_s = seconds_since(t);
 
     t = Clock::now();

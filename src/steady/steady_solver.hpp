@@ -35,6 +35,11 @@ struct SteadyOptions {
   /// with the Newton surface update) converges there in 9 steps and as fast as the
   /// consistent form on the default grids.
   bool consistent_linearisation = false;
+  /// Over this many Kelvin wavelengths before the downstream edge the free-surface
+  /// condition fades from the nonlinear one to the Kelvin condition (on the current
+  /// surface). The source sheet ends at that edge; the nonlinear terms fed on the cut
+  /// sheet's near field there and made fine grids diverge (docs/free-surface.md). 0: none.
+  real outflow_fade_wavelengths = 1.0;
   FreeSurfaceGridOptions grid;
 };
 

@@ -816,17 +816,19 @@ struct PartOutcome {
 int main(int argc, char** argv) {
   fs::path folder;
   bool quick = false;
+  std::string only;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--quick") quick = true;
+    else if (arg == "--part" && i + 1 < argc) only = argv[++i];
     else if (folder.empty() && !arg.empty() && arg[0] != '-') folder = arg;
     else {
-      std::cerr << "usage: steady_validation OUTPUT_FOLDER [--quick]\n";
+      std::cerr << "usage: steady_validation OUTPUT_FOLDER [--quick] [--part NAME]\n";
       return 2;
     }
   }
   if (folder.empty()) {
-    std::cerr << "usage: steady_validation OUTPUT_FOLDER [--quick]\n";
+    std::cerr << "usage: steady_validation OUTPUT_FOLDER [--quick] [--part NAME]\n";
     return 2;
   }
   fs::create_directories(folder);
@@ -841,7 +843,12 @@ int main(int argc, char** argv) {
   std::vector<PartOutcome> outcomes;
   bool failed = false;
   const Stopwatch total;
+  if (!only.empty() && std::none_of(parts.begin(), parts.end(), [&](const Part& p) { return p.name == only; })) {
+    std::cerr << "steady_validation: no part named '" << only << "'\n";
+    return 2;
+  }
   for (const Part& part : parts) {
+    if (!only.empty() && part.name != only) continue;
     std::cout << "\n== " << part.name << " ==\n";
     const Stopwatch clock;
     PartOutcome outcome{part.name, 0, "ok", {}};
