@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
 # Grid convergence of the S-175's heave and pitch RAO peaks (Fn 0.275, head seas, variants
 # full and classical): builds seakeep (Release, in ./build), runs the three levels of
-# validation/seakeeping/cases/s175_grid_{coarse,medium,fine}.yaml (hull and free-surface
+# validation/seakeeping/cases/s175_grid_{coarse,medium,fine,finer}.yaml (hull and free-surface
 # spacing refined together by about sqrt(2); 19 frequencies 0.05 apart across the peaks),
 # then validation/seakeeping/s175_grid_convergence.py prints the peaks and their changes and
 # writes validation/results/seakeeping/s175_grid_convergence.csv and
 # docs/figures/seakeeping_s175_grid_convergence.png (docs/validation.md sec. 5.7).
-# Running time: about 3.5 min once built (coarse 5 s, medium 25 s, fine 2.5 min).
+# Running time: about 15 min once built (coarse 5 s, medium 25 s, fine 3 min, finer 11-14 min).
 #
 # Usage: scripts/validate-seakeeping-grids.sh
 set -euo pipefail
@@ -26,8 +26,8 @@ cmake --build build -j"$(nproc)" --target seakeep_cli   # the program ./build/se
 
 runs=build/validation-seakeeping
 mkdir -p "$runs"
-for level in coarse medium fine; do
+for level in coarse medium fine finer; do
   ./build/seakeep run "validation/seakeeping/cases/s175_grid_$level.yaml" -o "$runs/s175_grid_$level"
 done
 /usr/bin/python3 validation/seakeeping/s175_grid_convergence.py \
-  "$runs/s175_grid_coarse" "$runs/s175_grid_medium" "$runs/s175_grid_fine"
+  "$runs/s175_grid_coarse" "$runs/s175_grid_medium" "$runs/s175_grid_fine" "$runs/s175_grid_finer"

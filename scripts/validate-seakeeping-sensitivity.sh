@@ -5,8 +5,7 @@
 #     with 21 cells per Kelvin wavelength, and with 60 x 18 hull panels;
 #   - S-175, full variant, from the medium grid level (validation/seakeeping/cases/): the
 #     largest pitch RAO sample with the fine level's hull panels, with its free surface,
-#     and B55 with 1.5 and 2 Lpp of free surface behind the stern;
-#   - the S-175 at 30 cells per Kelvin wavelength, whose steady iteration diverges (exit 3).
+#     and B55 with 1.5 and 2 Lpp of free surface behind the stern.
 # Running time: about 5 min once built. Copies go next to their originals (their paths are
 # relative to their folder) and are removed at the end.
 #
@@ -79,8 +78,3 @@ for behind in ("1.5", "2.0"):
     print(f"S-175 medium, {behind} Lpp behind against 1 Lpp: largest B55 change "
           f"{100 * max(abs(b / a - 1) for a, b in zip(base, other)):.2f} %")
 PY
-
-fine=validation/seakeeping/cases/s175_grid_fine.yaml
-status=0
-run_copy "$fine" "$only_full; s/points_per_wavelength: 21/points_per_wavelength: 30/; s/cells_along_hull: 42/cells_along_hull: 60/" s175_surface30 || status=$?
-echo "S-175 at 30 cells per Kelvin wavelength: exit code $status; $(grep -o 'the iteration diverged[^)]*)' "$runs/s175_surface30.log" | head -1)"

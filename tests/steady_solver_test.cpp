@@ -144,28 +144,23 @@ TEST_P(NonlinearWigley, ConvergesInAtMostTenStepsWithSinkageAndTrim) {
 
 INSTANTIATE_TEST_SUITE_P(FroudeNumbers, NonlinearWigley, ::testing::Values(0.25, 0.30, 0.35));
 
-TEST(SteadySolver, FadingToTheKelvinConditionBeforeTheOutflowLetsAFineGridConverge) {
-  // Fn 0.40 on 25 cells per wavelength and 50 along the hull: the nonlinear terms feed on
-  // the near field of the source sheet's cut at the downstream edge and, without the fade,
-  // the iteration diverges within three steps. With the default fade (one Kelvin
-  // wavelength) it converges, to the default grid's sinkage within 5 %.
+TEST(SteadySolver, AFineGridConvergesAtFn040) {
+  // Fn 0.40 on 25 cells per wavelength and 50 along the hull. With the old flow carried to
+  // the new surface by a first-order Taylor step, and no outflow fade, this diverged at
+  // step 3; taken where it was solved (docs/free-surface.md) it converges, to the default
+  // grid's sinkage within 5 %. (The step limit and the outflow fade are needed on finer S-175 grids, too slow
+  // for this suite; docs/free-surface.md gives the commands.)
   WigleyCase c = classic_wigley(0.40);
   SteadyOptions fine;
   fine.grid.points_per_wavelength = 25;
   fine.grid.cells_along_hull = 50;
-  const SteadySolution faded = solve(c, fine);
+  const SteadySolution s = solve(c, fine);
   const SteadySolution coarse = solve(c, SteadyOptions{});
-  fine.outflow_fade_wavelengths = 0;
-  fine.max_iterations = 4;
-  const SteadySolution cut = solve(c, fine);
-  std::cout << "Fn 0.40, 25 cells per wavelength: with the fade " << faded.message << " (Cw "
-            << faded.wave_resistance_coefficient << ", sinkage/L " << faded.dynamic_sinkage_m()
-            << "; default grid " << coarse.dynamic_sinkage_m() << "); without: " << cut.message << "\n";
-  ASSERT_TRUE(faded.converged) << faded.message;
-  EXPECT_LE(faded.history.size(), 10u);
-  EXPECT_NEAR(faded.dynamic_sinkage_m(), coarse.dynamic_sinkage_m(), 0.05 * coarse.dynamic_sinkage_m());
-  EXPECT_FALSE(cut.converged);
-  EXPECT_NE(cut.message.find("diverged"), std::string::npos) << cut.message;
+  std::cout << "Fn 0.40, 25 cells per wavelength: " << s.message << " (Cw " << s.wave_resistance_coefficient
+            << ", sinkage/L " << s.dynamic_sinkage_m() << "; default grid " << coarse.dynamic_sinkage_m() << ")\n";
+  ASSERT_TRUE(s.converged) << s.message;
+  EXPECT_LE(s.history.size(), 10u);
+  EXPECT_NEAR(s.dynamic_sinkage_m(), coarse.dynamic_sinkage_m(), 0.05 * coarse.dynamic_sinkage_m());
 }
 
 TEST(SteadySolver, FixedAttitudeKeepsTheFloatingPositionAtRest) {

@@ -314,7 +314,7 @@ FreeSurfaceGridOptions read_free_surface(const Value& v) {
 
 SteadyOptions read_steady(const Value& v) {
   const Map m = v.map({"mode", "attitude", "linearisation", "max_iterations", "tolerance",
-                       "relaxation", "attitude_relaxation", "outflow_fade_wavelengths", "free_surface"});
+                       "relaxation", "attitude_relaxation", "outflow_fade_wavelengths", "max_step_spacings", "free_surface"});
   SteadyOptions steady;
   if (auto x = m.get("mode"))
     steady.mode = x->choice({"nonlinear", "linear"}) == 0 ? SteadyMode::nonlinear : SteadyMode::linear;
@@ -326,6 +326,7 @@ SteadyOptions read_steady(const Value& v) {
   if (auto x = m.get("relaxation")) steady.relaxation = x->in_range(0.05, 1);
   if (auto x = m.get("attitude_relaxation")) steady.attitude_relaxation = x->in_range(0.05, 1);
   if (auto x = m.get("outflow_fade_wavelengths")) steady.outflow_fade_wavelengths = x->in_range(0, 10);
+  if (auto x = m.get("max_step_spacings")) steady.max_step_spacings = x->in_range(0, 100);
   if (auto x = m.get("free_surface")) steady.grid = read_free_surface(*x);
   return steady;
 }

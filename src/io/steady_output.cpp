@@ -6,6 +6,8 @@
 #include <cmath>
 #include <ostream>
 
+#include "steady/wave_cut.hpp"
+
 namespace seakeep {
 namespace {
 
@@ -40,6 +42,27 @@ json steady_summary_json(const SteadySolution& s) {
   j["Cw_reference_area_m2"] = s.problem.reference_wetted_surface_m2;
   j["Cw_definition"] = "R_w / (rho/2 U^2 S), S the wetted surface at rest (both sides); R_w from "
                        "pressure integration over the wetted hull";
+  if (s.flow) {
+    // The cross-check of the pressure integral: the momentum of the wave pattern behind.
+    try {
+      const WakeCutResistance cut = wave_resistance_from_wake_cuts(s);
+      const real q = 0.5 * s.problem.rho * s.problem.speed_m_s * s.problem.speed_m_s *
+                     s.problem.reference_wetted_surface_m2;
+      j["wave_cut"] = {{"wave_resistance_N", cut.mean_N},
+                       {"Cw", q > 0 ? cut.mean_N / q : 0.0},
+                       {"range_N", {cut.min_N, cut.max_N}},
+                       {"x_from_m", cut.x_from_m},
+                       {"x_to_m", cut.x_to_m},
+                       {"cuts", cut.cuts},
+                       {"definition",
+                        "mean over transverse planes behind the ship of linear theory's momentum balance "
+                        "rho g/2 int zeta^2 dy + rho/2 int int (phi_y^2 + phi_z^2 - phi_x^2) dz dy, over both "
+                        "sides out to the grid's side edge and one Kelvin wavelength deep; range = the "
+                        "smallest and largest plane (docs/free-surface.md)"}};
+    } catch (const std::invalid_argument& e) {
+      j["wave_cut"] = {{"not_computed", e.what()}};
+    }
+  }
   j["sinkage_m"] = s.dynamic_sinkage_m();
   j["sinkage_over_Lpp"] = s.dynamic_sinkage_m() / s.problem.length_m;
   j["trim_deg"] = s.dynamic_trim_rad() * rad_to_deg;

@@ -38,13 +38,16 @@ Waterline waterline_from_profile(const std::vector<Vec2>& profile) {
 /// otherwise the last iterate, with B_s from a forward difference of the combined
 /// condition along z (B_s only sets the convergence rate, not the fixed point).
 ///
-/// The last iterate is taken at the points where it was solved (`solved_at`, on the
-/// previous surface; `at_solved` its velocity and Hessian there, from the assembly) and
-/// carried to the new points by a first-order Taylor step in z. Evaluated at the new
-/// points directly, it would be taken closer to its own raised sources, where their
-/// grid-scale ripple grows like exp(-2 pi (h - dz) / dx); its Hessian is then noise that
-/// grows with refinement and the iteration diverges (seen at 25 cells per wavelength).
-/// The fixed point is the same: there the surface stops moving.
+/// The last iterate is taken where it was solved (`solved_at`, on the previous surface;
+/// `at_solved` its velocity and Hessian there, from the assembly) and used unchanged at
+/// the new points above or below them: zero order in the elevation change. Evaluated at
+/// the new points directly, it would be taken closer to its own raised sources, where
+/// their grid-scale ripple grows like exp(-2 pi (h - dz) / dx) (the second step exploded
+/// at 25 cells per wavelength). A first-order Taylor step in z, used before, extrapolates
+/// the same near field over the whole change: on the S-175 at 30 cells per wavelength,
+/// whose first change is about one spacing, step 2 blew up with it (elevation change 6.3
+/// of the linear maximum; 0.47 at zero order). The fixed point is the same: there the
+/// surface stops moving.
 std::vector<OldFlowAtPoint> old_flow_at(const std::optional<SteadyFlow>& flow,
                                         const std::vector<Vec3>& solved_at,
                                         const std::vector<Influence>& at_solved,
@@ -65,7 +68,7 @@ std::vector<OldFlowAtPoint> old_flow_at(const std::optional<SteadyFlow>& flow,
   for (size_t i = 0; i < points.size(); ++i) {
     OldFlowAtPoint& o = old[i];
     o.hessian = at_solved[i].hessian;
-    o.velocity = at_solved[i].gradient + o.hessian.col(2) * (points[i].z() - solved_at[i].z());
+    o.velocity = at_solved[i].gradient;
     o.dynamic_residual = g * zeta[i] + 0.5 * o.velocity.squaredNorm() - 0.5 * U * U;
     if (consistent) {
       const real d_dz = (combined_condition_value(above[i].gradient, above[i].hessian, g) -
@@ -288,12 +291,19 @@ SteadySolution solve_steady(const SteadyProblem& problem, const SteadyOptions& o
     // zeta = (U^2 - |grad Phi|^2) / 2g) has the same fixed point and needs 2-3 more steps.
     std::vector<Influence> at_surface = flow_from(influence, strengths, U);
     std::vector<real> zeta_new(zeta.size());
+    const real step_limit = options.max_step_spacings * grid.spacing_m();
+    real raw_change = 0;  // before the step limit, for the divergence check
     for (size_t i = 0; i < zeta.size(); ++i) {
       const real residual = g * zeta[i] + 0.5 * at_surface[i].gradient.squaredNorm() - 0.5 * U * U;
       const real a_z = (old[i].hessian * old[i].velocity).z();
       step.min_vertical_acceleration_m_s2 = std::min(step.min_vertical_acceleration_m_s2, a_z);
       const real slope = std::max(0.5 * g, g + a_z);
       zeta_new[i] = zeta[i] - residual / slope;
+      raw_change = std::max(raw_change, std::abs(zeta_new[i] - zeta[i]));
+      // After the Kelvin step the surface moves by at most step_limit per step: a larger
+      // move carries the collocation points far through the near field of the sources
+      // the old flow was solved with.
+      if (k > 0 && step_limit > 0) zeta_new[i] = zeta[i] + std::clamp(zeta_new[i] - zeta[i], -step_limit, step_limit);
     }
     HullLoads loads = hull_loads(new_flow, hull_points, U, rho, g);
     step.evaluation_s = seconds_since(t);
@@ -336,11 +346,12 @@ SteadySolution solve_steady(const SteadyProblem& problem, const SteadyOptions& o
     result.pitch_moment_N_m = loads.pitch_moment;
     result.wave_resistance_N = -loads.force.x();
 
-    const bool finite = std::isfinite(change) && std::isfinite(attitude_change) &&
+    const bool finite = std::isfinite(raw_change) && std::isfinite(attitude_change) &&
                         std::isfinite(loads.force.x());
-    if (!finite || (k > 0 && step.residual > 10)) {
+    const real raw_residual = linear_max > 0 ? raw_change / linear_max : 0;
+    if (!finite || (k > 0 && raw_residual > 10)) {
       result.message = fmt::format("the iteration diverged at step {} (elevation change {:.3g} of "
-                                   "the linear solution's maximum)", k + 1, step.residual);
+                                   "the linear solution's maximum)", k + 1, raw_residual);
       zeta = std::move(zeta_new);
       flow.emplace(std::move(new_flow));
       break;

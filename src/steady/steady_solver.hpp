@@ -40,6 +40,10 @@ struct SteadyOptions {
   /// surface). The source sheet ends at that edge; the nonlinear terms fed on the cut
   /// sheet's near field there and made fine grids diverge (docs/free-surface.md). 0: none.
   real outflow_fade_wavelengths = 1.0;
+  /// After the Kelvin step no cell's elevation moves by more than this many grid spacings
+  /// per step (0: no limit). It acts in the first few steps of fine grids, where the
+  /// elevation is a spacing or more; near convergence the changes are far smaller.
+  real max_step_spacings = 0.3;
   FreeSurfaceGridOptions grid;
 };
 

@@ -82,29 +82,37 @@ def wigley_profile():
 
 
 def steady_grid_convergence():
-    """Sec. 4.7: Cw, sinkage and trim on three grids, Wigley Fn 0.3 and S-175 Fn 0.275."""
-    lines = ["| case | cells per λ / hull panels | Cw | sinkage/L | trim (rad) |", "|---|---|---|---|---|"]
+    """Sec. 4.7: Cw (pressure and wave cut), sinkage and trim on three grids, Wigley Fn 0.3
+    and S-175 Fn 0.275."""
+    lines = ["| case | cells per λ / hull panels | Cw | Cw, wave cut | sinkage/L | trim (rad) |",
+             "|---|---|---|---|---|---|"]
     by_case = {}
     for r in rows("steady/grid_convergence.csv"):
         by_case.setdefault(r["case"], []).append(r)
     names = {"wigley_fn030": "Wigley Fn 0.30", "s175_fn0275": "S-175 Fn 0.275"}
+
+    def marked(change):
+        return f"**{change:+.1f} %**" if abs(change) >= 5 else f"{change:+.1f} %"
+
     for case, levels in by_case.items():
         converged = [r for r in levels if r["converged"] == "true"]
         for i, r in enumerate(levels):
             label = names.get(case, case) if i == 0 else " "
             grid = f"{round(float(r['points_per_wavelength']))} / {r['hull_panels'].replace('x', ' × ')}"
             if r["converged"] != "true":
-                lines.append(f"| {label} | {grid} | diverged at step {r['iterations']} | | |")
+                lines.append(f"| {label} | {grid} | diverged at step {r['iterations']} | | | |")
                 continue
-            lines.append(f"| {label} | {grid} | {float(r['Cw']):.3e} | {float(r['sinkage_over_L']):.3e} | "
-                         f"{float(r['trim_rad']):.2e} |")
+            lines.append(f"| {label} | {grid} | {float(r['Cw']):.3e} | {float(r['Cw_wave_cut']):.3e} | "
+                         f"{float(r['sinkage_over_L']):.3e} | {float(r['trim_rad']):.2e} |")
         if len(converged) >= 2 and converged[-1] is levels[-1]:
-            # The CSV's own change columns (their definition is in its header).
-            finest = converged[-1]
+            # The CSV's own change columns (their definition is in its header); the wave
+            # cut's the same way, (finest - previous) / finest.
+            finest, previous = converged[-1], converged[-2]
+            cut = 100 * (1 - float(previous["Cw_wave_cut"]) / float(finest["Cw_wave_cut"]))
             def cell(key):
-                change = 100 * float(finest[f"{key}_change_vs_previous_level"])
-                return f"**{change:+.1f} %**" if abs(change) >= 5 else f"{change:+.1f} %"
-            lines.append(f"| change between the two finest | | {cell('Cw')} | {cell('sinkage')} | {cell('trim')} |")
+                return marked(100 * float(finest[f"{key}_change_vs_previous_level"]))
+            lines.append(f"| change between the two finest | | {cell('Cw')} | {marked(cut)} | {cell('sinkage')} | "
+                         f"{cell('trim')} |")
     return lines
 
 
@@ -116,7 +124,8 @@ def s175_paper():
             f"| trim (rad, + bow down) | {float(t['trim']['ours']):+.5f} | {float(t['trim']['paper']):+.5f} "
             f"(0.00045 by the stern) |",
             f"| steps | {t['iterations']['ours']} | {t['iterations']['paper']} |",
-            f"| Cw | {float(t['Cw']['ours']):.2g} | - |".replace("e-0", "e-")]
+            f"| Cw | {float(t['Cw']['ours']):.2g} | - |".replace("e-0", "e-"),
+            f"| Cw from the wave cut | {float(t['Cw_wave_cut']['ours']):.1e} | - |".replace("e-0", "e-")]
 
 
 def wigley3_means():
@@ -159,19 +168,20 @@ def s175_variants():
 
 
 def s175_grid_convergence():
-    """Sec. 5.7: the RAO peaks on three grids."""
+    """Sec. 5.7: the RAO peaks on four grids; the change between the two finest."""
     table = {}
     for r in rows("seakeeping/s175_grid_convergence.csv"):
         table[(r["variant"], r["mode"], r["level"])] = r
+    levels = ("coarse", "medium", "fine", "finer")
     sizes = {level: f"{table[('full', 'heave', level)]['hull_panels']} + {table[('full', 'heave', level)]['surface_points']}"
-             for level in ("coarse", "medium", "fine")}
-    lines = [f"| variant | mode | coarse ({sizes['coarse']}) | medium ({sizes['medium']}) | fine ({sizes['fine']}) | "
-             "medium to fine |", "|---|---|---|---|---|---|"]
+             for level in levels}
+    lines = ["| variant | mode | " + " | ".join(f"{l} ({sizes[l]})" for l in levels) + " | fine to finer |",
+             "|---|---|---|---|---|---|---|"]
     for variant in ("full", "classical"):
         for mode in ("heave", "pitch"):
             cells = [f"{float(table[(variant, mode, l)]['peak_amplitude_nd']):.3f} at "
-                     f"{float(table[(variant, mode, l)]['peak_omega_nd']):.2f}" for l in ("coarse", "medium", "fine")]
-            change = float(table[(variant, mode, "fine")]["change_pct"])
+                     f"{float(table[(variant, mode, l)]['peak_omega_nd']):.2f}" for l in levels]
+            change = float(table[(variant, mode, "finer")]["change_pct"])
             text = f"{change:+.1f} %"
             lines.append(f"| {variant} | {mode} | " + " | ".join(cells) + f" | {'**' + text + '**' if abs(change) >= 5 else text} |")
     return lines

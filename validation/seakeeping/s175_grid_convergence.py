@@ -1,9 +1,9 @@
 #!/usr/bin/python3
 """Grid convergence of the S-175's heave and pitch RAO peaks (Fn 0.275, head seas).
 
-Usage: /usr/bin/python3 validation/seakeeping/s175_grid_convergence.py COARSE MEDIUM FINE
+Usage: /usr/bin/python3 validation/seakeeping/s175_grid_convergence.py COARSE MEDIUM FINE FINER
   each a results folder of `./build/seakeep run validation/seakeeping/cases/s175_grid_<level>.yaml`
-  (scripts/validate-seakeeping-grids.sh runs all three and then this).
+  (scripts/validate-seakeeping-grids.sh runs all four and then this).
 The peak of a curve: the vertex of the parabola through its largest sample and the two
 neighbours (the frequencies are 0.05 apart in omega sqrt(L/g)); the largest sample is also
 printed. Prints, per variant and mode, the peak height and frequency on each level and
@@ -17,7 +17,7 @@ import sys
 from collections import defaultdict
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-LEVELS = ["coarse", "medium", "fine"]
+LEVELS = ["coarse", "medium", "fine", "finer"]
 MODES = ["heave", "pitch"]
 
 
@@ -59,7 +59,7 @@ def peak(curve):
 
 
 def main():
-    if len(sys.argv) != 4:
+    if len(sys.argv) != len(LEVELS) + 1:
         sys.exit(__doc__)
     folders = sys.argv[1:]
     curves = [read_curves(f) for f in folders]
@@ -82,9 +82,9 @@ def main():
     out = os.path.join(ROOT, "validation", "results", "seakeeping", "s175_grid_convergence.csv")
     os.makedirs(os.path.dirname(out), exist_ok=True)
     with open(out, "w", newline="") as f:
-        f.write("# S-175, Fn 0.275, head seas: heave/A and pitch/(kA) RAO peaks on three grids\n")
+        f.write("# S-175, Fn 0.275, head seas: heave/A and pitch/(kA) RAO peaks on four grids\n")
         f.write("# written by validation/seakeeping/s175_grid_convergence.py from the runs of "
-                "validation/seakeeping/cases/s175_grid_{coarse,medium,fine}.yaml\n")
+                "validation/seakeeping/cases/s175_grid_{coarse,medium,fine,finer}.yaml\n")
         f.write("# peak: vertex of the parabola through the largest sample (omega sqrt(L/g) steps of 0.05) "
                 "and its neighbours; change_pct against the next coarser level\n")
         w = csv.writer(f)
@@ -101,7 +101,7 @@ def main():
         print("matplotlib not available: no figure")
         return
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
-    styles = {"coarse": ":", "medium": "--", "fine": "-"}
+    styles = {"coarse": ":", "medium": "--", "fine": "-.", "finer": "-"}
     colours = {"full": "C0", "classical": "C3", "fixed_attitude": "C2", "no_surge_correction": "C1"}
     for ax, m in zip(axes, MODES):
         for v in variants:
@@ -113,7 +113,7 @@ def main():
         ax.set_title(f"{m}")
         ax.grid(alpha=0.3)
     axes[0].legend(fontsize=8)
-    fig.suptitle("S-175, Fn 0.275, head seas: RAOs on three grids")
+    fig.suptitle("S-175, Fn 0.275, head seas: RAOs on four grids")
     fig.tight_layout()
     figure = os.path.join(ROOT, "docs", "figures", "seakeeping_s175_grid_convergence.png")
     fig.savefig(figure, dpi=110)

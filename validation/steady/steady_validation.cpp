@@ -32,6 +32,7 @@
 #include "io/case_model.hpp"
 #include "io/hull_loader.hpp"
 #include "steady/steady_solver.hpp"
+#include "steady/wave_cut.hpp"
 #include "support/michell_integral.hpp"
 #include "support/thin_ship_grid.hpp"
 
@@ -160,6 +161,13 @@ struct Run {
   SteadySolution s;
   real seconds = 0;
 };
+
+/// Cw from the momentum of the wave pattern behind the ship (the pressure integral's
+/// cross-check).
+real wake_cut_cw(const SteadySolution& s) {
+  const real q = 0.5 * s.problem.rho * s.problem.speed_m_s * s.problem.speed_m_s * s.problem.reference_wetted_surface_m2;
+  return wave_resistance_from_wake_cuts(s).mean_N / q;
+}
 
 const char* mode_name(SteadyMode mode) { return mode == SteadyMode::linear ? "linear" : "nonlinear"; }
 
@@ -622,6 +630,7 @@ void add_level_row(std::vector<Row>& rows, std::vector<std::string>& summary, co
                   num(actual_points_per_wavelength(s), 4),
                   fmt::format("{}x{}", grid.length_panels, grid.girth_panels),
                   std::to_string(s.hull_mesh.mesh.panel_count()), std::to_string(s.grid.size()), num(now.cw),
+                  s.converged ? num(wake_cut_cw(s)) : std::string(),
                   num(now.sinkage_m), num(now.sinkage_m / L), num(now.trim_rad * 180 / pi), num(now.trim_rad),
                   std::to_string(s.history.size()), s.converged ? "true" : "false", num(run.seconds, 4),
                   change(&LevelResult::cw), change(&LevelResult::sinkage_m), change(&LevelResult::trim_rad),
@@ -683,12 +692,12 @@ std::vector<std::string> run_grid_convergence(const Plan& plan, const fs::path& 
              "area the wetted surface at that attitude",
              "hull_panels: length x girth requested; hull_panels_wetted: panels of the final wetted mesh "
              "(half hull); free_surface_cells: half",
-             "Cw = R_w / (rho/2 U^2 S); sinkage: dynamic, m and / Lpp, + deeper; trim: dynamic, deg and rad, "
+             "Cw_wave_cut: the same from the wave pattern behind the ship (wave_resistance_from_wake_cuts, docs/free-surface.md), empty if not converged", "Cw = R_w / (rho/2 U^2 S); sinkage: dynamic, m and / Lpp, + deeper; trim: dynamic, deg and rad, "
              "+ bow down; seconds = wall time of the solve",
              "*_change_vs_previous_level: (this level - previous level) / this level; the last level's "
              "values are the relative change between the two finest grids"},
             {"case", "level", "points_per_wavelength", "actual_points_per_wavelength", "hull_panels", "hull_panels_wetted", "free_surface_cells",
-             "Cw", "sinkage_m", "sinkage_over_L", "trim_deg", "trim_rad", "iterations", "converged", "seconds",
+             "Cw", "Cw_wave_cut", "sinkage_m", "sinkage_over_L", "trim_deg", "trim_rad", "iterations", "converged", "seconds",
              "Cw_change_vs_previous_level", "sinkage_change_vs_previous_level", "trim_change_vs_previous_level",
              "message"},
             rows);
@@ -754,6 +763,8 @@ std::vector<std::string> run_s175_paper(const Plan& plan, const fs::path& folder
       {"trim_deg", num(s.dynamic_trim_rad() * 180 / pi), num(paper_trim_rad_bow_down * 180 / pi), "deg",
        "+ bow down"},
       {"Cw", num(s.wave_resistance_coefficient), "", "-", "R_w / (rho/2 U^2 S), S wetted surface at rest"},
+      {"Cw_wave_cut", num(wake_cut_cw(s)), "", "-",
+       "the same from the wave pattern behind the ship (wave_resistance_from_wake_cuts)"},
       {"wave_resistance", num(s.wave_resistance_N), "", "N", ""},
       {"iterations", std::to_string(s.history.size()), std::to_string(paper_iterations), "-", s.message},
       {"converged", s.converged ? "true" : "false", "true", "-", ""},

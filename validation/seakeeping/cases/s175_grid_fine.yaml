@@ -1,8 +1,8 @@
 # S-175, Fn 0.275, head seas: the fine level of the seakeeping grid-convergence study
 # (scripts/validate-seakeeping-grids.sh; docs/validation.md sec. 5.7). The ship, loading and
-# surge correction are those of examples/s175.yaml; the three levels refine the hull panels
-# and the free-surface cells together by about sqrt(2) in spacing (25 x 13, 35 x 18, 49 x 25
-# hull panels; 10.6, 15, 21 cells per Kelvin wavelength), and the frequencies are stepped
+# surge correction are those of examples/s175.yaml; the four levels refine the hull panels
+# and the free-surface cells together by about sqrt(2) in spacing (25 x 13, 35 x 18, 49 x 25, 70 x 35
+# hull panels; 10.6, 15, 21, 30 cells per Kelvin wavelength), and the frequencies are stepped
 # finely across the heave and pitch resonances.
 name: S-175 containership, Fn 0.275, grid level fine
 hull:
