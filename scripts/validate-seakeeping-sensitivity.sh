@@ -2,7 +2,9 @@
 # One-at-a-time sensitivity runs behind docs/validation.md sec. 5.5 and 5.7: copies of the
 # validation cases with one key changed, each run and its figure printed.
 #   - Journee's Wigley III, Fn 0.3: heave RAO at lambda/L 1.25 and 1.384 on the case's grid,
-#     with 21 cells per Kelvin wavelength, and with 60 x 18 hull panels;
+#     with 21 cells per Kelvin wavelength, and with 60 x 18 hull panels; the restrained
+#     model's heave force and pitch moment of the fixed_attitude variant (sinkage and trim
+#     held at rest) beside the full variant's;
 #   - S-175, full variant, from the medium grid level (validation/seakeeping/cases/): the
 #     largest pitch RAO sample with the fine level's hull panels, with its free surface,
 #     and B55 with 1.5 and 2 Lpp of free surface behind the stern.
@@ -56,6 +58,11 @@ for name in wigley3_case_grid wigley3_fs21 wigley3_hull60x18; do
   echo "Wigley III Fn 0.3, $name: heave/A $(heave_at "$runs/$name" "1.25 1.384")"
 done
 
+run_copy "$wigley" 's/^  variants: \[full, classical\]$/  variants: [full, fixed_attitude]/' wigley3_fixed_attitude
+echo "Wigley III Fn 0.3, restrained model, mean |error| against the experiment (%):"
+/usr/bin/python3 validation/seakeeping/compare_wigley3.py "$runs/wigley3_fixed_attitude" \
+  --tables "$runs/wigley3_fixed_attitude_tables" --no-plots |
+  awk '/^Summary/ { s = 1 } s && ($1 == "heave_force" || $1 == "pitch_moment") { print "  " $0 }'
 medium=validation/seakeeping/cases/s175_grid_medium.yaml
 run_copy "$medium" "$only_full" s175_medium
 run_copy "$medium" "$only_full; s/length: 35/length: 49/; s/girth: 18/girth: 25/" s175_medium_hull_of_fine
