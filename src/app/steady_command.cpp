@@ -66,7 +66,8 @@ int run_steady(const SteadyArguments& arguments) {
     findings.push_back(fmt::format(
         "the wave resistance by pressure integration is negative ({:.4g} N): not physical. It is a "
         "small difference of large pressure forces, and for full sterns potential-flow "
-        "stagnation spoils it (docs/validation.md sec. 4.8, docs/free-surface.md)",
+        "stagnation spoils it (docs/validation.md sec. 4.8, docs/free-surface.md); see the wave-cut "
+        "estimate (wave_cut in steady.json)",
         s.wave_resistance_N));
     fmt::print(stderr, "seakeep: warning: {}\n", findings.back());
   }
@@ -77,6 +78,11 @@ int run_steady(const SteadyArguments& arguments) {
   summary["hull"] = model.hull->description();
   summary["conventions"] = conventions_json();
   summary.update(steady_summary_json(s));
+  if (const auto cut = summary.find("wave_cut"); cut != summary.end() && cut->contains("wave_resistance_N"))
+    fmt::print(stderr, "seakeep: wave resistance from the wave pattern behind the ship (wave cut): {:.4g} N, "
+                       "Cw {:.4e} (planes from {:.4g} to {:.4g} N)\n",
+               (*cut)["wave_resistance_N"].get<double>(), (*cut)["Cw"].get<double>(),
+               (*cut)["range_N"][0].get<double>(), (*cut)["range_N"][1].get<double>());
   for (const std::string& f : findings) summary["warnings"].push_back(f);
 
   fmt::print("Seakeep steady flow: {}\n", spec.name);
