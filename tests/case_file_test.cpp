@@ -60,6 +60,7 @@ steady:
   free_surface:
     points_per_wavelength: 18
     behind_lengths: 1.5
+    max_cell_width_spacings: 2
     source_height_spacings: 2
 outputs:
   directory: out/s175
@@ -158,7 +159,9 @@ TEST(case_file, SteadySectionParsesAndDefaults) {
   EXPECT_DOUBLE_EQ(cf.steady.grid.points_per_wavelength, 18);
   EXPECT_DOUBLE_EQ(cf.steady.grid.behind_lengths, 1.5);
   EXPECT_DOUBLE_EQ(cf.steady.grid.source_height_spacings, 2);
+  EXPECT_DOUBLE_EQ(cf.steady.grid.max_width_spacings, 2);
   const FreeSurfaceGridOptions defaults;
+  EXPECT_EQ(defaults.max_width_spacings, 0);  // no cap unless asked
   EXPECT_DOUBLE_EQ(cf.steady.grid.ahead_lengths, defaults.ahead_lengths);
   EXPECT_DOUBLE_EQ(cf.steady.attitude_relaxation, 1.0);
 }

@@ -35,6 +35,7 @@ FreeSurfaceGrid::FreeSurfaceGrid(real length_m, real x_stern, real x_bow,
     widths.push_back(width);
     total += width;
     width *= options.transverse_growth;
+    if (options.max_width_spacings > 0) width = std::min(width, options.max_width_spacings * dx_);
   }
   ny_ = int(widths.size());
   fractions_.assign(1, 0.0);

@@ -24,6 +24,11 @@ struct FreeSurfaceGridOptions {
   /// above the surface leave a sawtooth mode the collocation points barely see
   /// (~exp(-pi h / w)), and the system becomes nearly singular.
   real transverse_growth = 1.08;
+  /// No cell wider than this many spacings dx (0: no cap). Wide cells have their sources
+  /// raised 1.5 widths, and a sawtooth of such sources along x is nearly invisible at the
+  /// collocation points (docs/free-surface.md); on the S-175 the outer widths move Cw and
+  /// trim by 10-25 %.
+  real max_width_spacings = 0;
   real source_height_spacings = 1.5;  ///< sources this many local spacings above the surface
 };
 
