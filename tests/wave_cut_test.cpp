@@ -20,17 +20,16 @@ TEST(WaveCut, MomentumBehindTheWigleyMatchesThePressureResistance) {
   // The ρ g ζ²/2 term alone swings with the plane's phase in the transverse wave; the
   // kinetic term takes it up (in 2-D exactly).
   real elevation_min = 1e300, elevation_max = 0;
-  for (int n = 0; n < cut.cuts; ++n) {
-    const real x = cut.x_from_m + (cut.x_to_m - cut.x_from_m) * n / (cut.cuts - 1);
-    const WaveCutResistance plane = wave_resistance_from_transverse_cut(s, x);
+  for (const WaveCutResistance& plane : cut.planes) {
     elevation_min = std::min(elevation_min, plane.elevation_part_N);
     elevation_max = std::max(elevation_max, plane.elevation_part_N);
   }
-  const real spread = (cut.max_N - cut.min_N) / cut.mean_N;
+  const real spread = (cut.max_N() - cut.min_N()) / cut.mean_N;
   const real elevation_spread = (elevation_max - elevation_min) / cut.mean_N;
   std::cout << "Wigley Fn 0.3, nonlinear: pressure R_w " << s.wave_resistance_N << " N, wave cut "
-            << cut.mean_N << " N (" << cut.mean_N / s.wave_resistance_N << " of it) over " << cut.cuts
-            << " planes x = " << cut.x_from_m << " to " << cut.x_to_m << " m, spread " << spread
+            << cut.mean_N << " N (" << cut.mean_N / s.wave_resistance_N << " of it) over " << cut.planes.size()
+            << " planes x = " << cut.planes.front().x_cut_m << " to " << cut.planes.back().x_cut_m
+            << " m, spread " << spread
             << " of the mean (the elevation term alone: " << elevation_spread << ")\n";
   EXPECT_NEAR(cut.mean_N, s.wave_resistance_N, 0.2 * s.wave_resistance_N);
   EXPECT_LT(spread, 0.1);

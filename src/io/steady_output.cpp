@@ -46,14 +46,12 @@ json steady_summary_json(const SteadySolution& s) {
     // The cross-check of the pressure integral: the momentum of the wave pattern behind.
     try {
       const WakeCutResistance cut = wave_resistance_from_wake_cuts(s);
-      const real q = 0.5 * s.problem.rho * s.problem.speed_m_s * s.problem.speed_m_s *
-                     s.problem.reference_wetted_surface_m2;
       j["wave_cut"] = {{"wave_resistance_N", cut.mean_N},
-                       {"Cw", q > 0 ? cut.mean_N / q : 0.0},
-                       {"range_N", {cut.min_N, cut.max_N}},
-                       {"x_from_m", cut.x_from_m},
-                       {"x_to_m", cut.x_to_m},
-                       {"cuts", cut.cuts},
+                       {"Cw", s.resistance_coefficient(cut.mean_N)},
+                       {"range_N", {cut.min_N(), cut.max_N()}},
+                       {"x_from_m", cut.planes.front().x_cut_m},
+                       {"x_to_m", cut.planes.back().x_cut_m},
+                       {"cuts", cut.planes.size()},
                        {"definition",
                         "mean over transverse planes behind the ship of linear theory's momentum balance "
                         "rho g/2 int zeta^2 dy + rho/2 int int (phi_y^2 + phi_z^2 - phi_x^2) dz dy, over both "

@@ -210,6 +210,11 @@ std::vector<std::string> check_steady_problem(const SteadyProblem& problem, cons
   return free_surface_grid_for(problem, options).check(kelvin_wavelength(problem.speed_m_s, problem.g));
 }
 
+real SteadySolution::resistance_coefficient(real resistance_N) const {
+  const real q = 0.5 * problem.rho * problem.speed_m_s * problem.speed_m_s;
+  return problem.reference_wetted_surface_m2 > 0 ? resistance_N / (q * problem.reference_wetted_surface_m2) : 0;
+}
+
 real SteadySolution::froude() const {
   return problem.speed_m_s / std::sqrt(problem.g * problem.length_m);
 }
@@ -385,10 +390,7 @@ SteadySolution solve_steady(const SteadyProblem& problem, const SteadyOptions& o
   result.elevation_slope = grid.slopes(zeta);
   result.wave_profile = grid.profile_at_inner_edge(zeta);
   result.flow = std::move(flow);
-  result.wave_resistance_coefficient =
-      problem.reference_wetted_surface_m2 > 0
-          ? result.wave_resistance_N / (0.5 * rho * U * U * problem.reference_wetted_surface_m2)
-          : 0;
+  result.wave_resistance_coefficient = result.resistance_coefficient(result.wave_resistance_N);
   return result;
 }
 

@@ -99,6 +99,9 @@ struct SteadySolution {
   std::vector<std::string> warnings;
 
   real froude() const;
+  /// A resistance as a coefficient: R / (rho/2 U^2 S), S the wetted surface at rest (both
+  /// sides); 0 without a reference area.
+  real resistance_coefficient(real resistance_N) const;
   real dynamic_sinkage_m() const { return attitude.sinkage_m - problem.static_attitude.sinkage_m; }
   real dynamic_trim_rad() const { return attitude.trim_rad - problem.static_attitude.trim_rad; }
 };

@@ -75,21 +75,27 @@ WaveCutResistance wave_resistance_from_transverse_cut(const SteadySolution& s, r
 WakeCutResistance wave_resistance_from_wake_cuts(const SteadySolution& s, int cuts) {
   if (!s.flow) throw std::invalid_argument("wave cut: the steady solution has no flow");
   const real x_aft = s.grid.centre(0, 0).x(), x_stern = stern_x(s);
+  const real x_from = x_stern - 0.25 * (x_stern - x_aft), x_to = x_stern - 0.75 * (x_stern - x_aft);
   WakeCutResistance wake;
-  wake.cuts = std::max(1, cuts);
-  wake.x_from_m = x_stern - 0.25 * (x_stern - x_aft);
-  wake.x_to_m = x_stern - 0.75 * (x_stern - x_aft);
-  wake.min_N = std::numeric_limits<real>::infinity();
-  wake.max_N = -wake.min_N;
-  for (int n = 0; n < wake.cuts; ++n) {
-    const real x = wake.cuts == 1 ? 0.5 * (wake.x_from_m + wake.x_to_m)
-                                  : wake.x_from_m + (wake.x_to_m - wake.x_from_m) * n / (wake.cuts - 1);
-    const real r = wave_resistance_from_transverse_cut(s, x).resistance_N;
-    wake.mean_N += r / wake.cuts;
-    wake.min_N = std::min(wake.min_N, r);
-    wake.max_N = std::max(wake.max_N, r);
+  cuts = std::max(1, cuts);
+  for (int n = 0; n < cuts; ++n) {
+    const real x = cuts == 1 ? 0.5 * (x_from + x_to) : x_from + (x_to - x_from) * n / (cuts - 1);
+    wake.planes.push_back(wave_resistance_from_transverse_cut(s, x));
+    wake.mean_N += wake.planes.back().resistance_N / cuts;
   }
   return wake;
+}
+
+real WakeCutResistance::min_N() const {
+  real m = std::numeric_limits<real>::infinity();
+  for (const WaveCutResistance& p : planes) m = std::min(m, p.resistance_N);
+  return m;
+}
+
+real WakeCutResistance::max_N() const {
+  real m = -std::numeric_limits<real>::infinity();
+  for (const WaveCutResistance& p : planes) m = std::max(m, p.resistance_N);
+  return m;
 }
 
 }  // namespace seakeep

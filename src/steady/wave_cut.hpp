@@ -1,6 +1,8 @@
 #pragma once
 // Wave resistance from the momentum the wave pattern carries through a transverse plane
 // behind the ship: the cross-check of the pressure integral (issue 4, method.md sec. 3).
+#include <vector>
+
 #include "steady/steady_solver.hpp"
 
 namespace seakeep {
@@ -31,9 +33,10 @@ WaveCutResistance wave_resistance_from_transverse_cut(const SteadySolution& solu
 /// the split between the two terms, and a little of the sum, oscillates with the plane's
 /// position in the transverse wave, so the mean is the estimate and the range its spread.
 struct WakeCutResistance {
-  real mean_N = 0, min_N = 0, max_N = 0;
-  real x_from_m = 0, x_to_m = 0;
-  int cuts = 0;
+  std::vector<WaveCutResistance> planes;  ///< from the stern side aft
+  real mean_N = 0;
+  real min_N() const;
+  real max_N() const;
 };
 WakeCutResistance wave_resistance_from_wake_cuts(const SteadySolution& solution, int cuts = 8);
 

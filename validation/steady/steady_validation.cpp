@@ -165,8 +165,7 @@ struct Run {
 /// Cw from the momentum of the wave pattern behind the ship (the pressure integral's
 /// cross-check).
 real wake_cut_cw(const SteadySolution& s) {
-  const real q = 0.5 * s.problem.rho * s.problem.speed_m_s * s.problem.speed_m_s * s.problem.reference_wetted_surface_m2;
-  return wave_resistance_from_wake_cuts(s).mean_N / q;
+  return s.resistance_coefficient(wave_resistance_from_wake_cuts(s).mean_N);
 }
 
 const char* mode_name(SteadyMode mode) { return mode == SteadyMode::linear ? "linear" : "nonlinear"; }
@@ -733,7 +732,7 @@ std::vector<std::string> run_s175_paper(const Plan& plan, const fs::path& folder
                                     options.grid.points_per_wavelength, plan.s175_paper.length_panels,
                                     plan.s175_paper.girth_panels));
   const SteadySolution& s = run.s;
-  const real L = problem.length_m, q = 0.5 * problem.rho * problem.speed_m_s * problem.speed_m_s;
+  const real L = problem.length_m;
 
   real regrid = 0, assembly = 0, factorisation = 0, evaluation = 0;
   std::vector<Row> history;
@@ -744,7 +743,7 @@ std::vector<std::string> run_s175_paper(const Plan& plan, const fs::path& folder
     const real trim = it.attitude.trim_rad - problem.static_attitude.trim_rad;
     history.push_back({std::to_string(it.iteration), num(it.residual), num(it.elevation_change_m),
                        num(sinkage / L), num(trim), num(it.wave_resistance_N),
-                       num(it.wave_resistance_N / (q * problem.reference_wetted_surface_m2)), num(it.regrid_s, 4),
+                       num(s.resistance_coefficient(it.wave_resistance_N)), num(it.regrid_s, 4),
                        num(it.assembly_s, 4), num(it.factorisation_s, 4), num(it.evaluation_s, 4),
                        num(it.total_s(), 4)});
   }
