@@ -1,6 +1,7 @@
 // `seakeep steady` end to end: the Wigley example converges and writes its files with
 // their units; a zero speed is bad input (exit 2, nothing written); a coarse grid warns;
-// a diverging iteration exits with code 3 and says converged: false.
+// a diverging iteration exits with code 3 and says converged: false; a grid too large for
+// the machine's memory is refused before the work starts (exit 5, nothing written).
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
@@ -105,6 +106,20 @@ TEST(CliSteady, ADivergingIterationExitsWithCodeThreeAndIsMarkedNotConverged) {
   const auto j = nlohmann::json::parse(std::ifstream(dir / "out" / "steady.json"));
   EXPECT_FALSE(j["converged"].get<bool>());
   EXPECT_NE(read_all(dir / "out" / "wave_profile.csv").find("NOT CONVERGED"), std::string::npos);
+}
+
+TEST(CliSteady, AProblemTooLargeForTheMemoryIsRefusedBeforeTheSolve) {
+  // About a million free-surface cells: dense systems of ~80 TB.
+  const auto dir = scratch_dir("cli-steady-too-large");
+  write_text(dir / "case.yaml",
+             wigley_case(0.1, "froude: 0.3",
+                         "steady:\n  mode: linear\n  free_surface: {points_per_wavelength: 200, transverse_growth: 1.0,"
+                         " side_lengths: 2.0, behind_lengths: 2.0, ahead_lengths: 1.0}\n"));
+  const auto r = run_seakeep(fmt::format("steady {} -o {}", quoted(dir / "case.yaml"), quoted(dir / "out")));
+  EXPECT_EQ(r.exit_code, 5) << r.output;
+  EXPECT_NE(r.output.find("free-surface cells) needs"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("GiB of memory"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
 }
 
 }  // namespace

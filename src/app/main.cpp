@@ -103,6 +103,9 @@ int main(int argc, char** argv) {
   } catch (const GeometryError& e) {
     fmt::print(stderr, "seakeep: geometry error: {}\n", e.what());
     return 4;
+  } catch (const ResourceError& e) {
+    fmt::print(stderr, "seakeep: too large: {}\n", e.what());
+    return 5;
   } catch (const std::exception& e) {
     fmt::print(stderr, "seakeep: internal error: {}\n", e.what());
     return 1;

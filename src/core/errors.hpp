@@ -39,4 +39,11 @@ class ConvergenceError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// A problem too large for the machine (its dense systems would not fit in the free
+/// memory). Found before the work starts. Exit code 5.
+class ResourceError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 }  // namespace seakeep

@@ -1,9 +1,12 @@
 #include "seakeeping/wave_loads.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <stdexcept>
 
 #include "bem/double_body.hpp"  // m_terms (method.md sec. 4.4)
+#include "core/memory_budget.hpp"
 #include "core/stopwatch.hpp"
 #include "seakeeping/rigid_body_modes.hpp"
 
@@ -25,6 +28,17 @@ real encounter_tau(real omega_e, real speed_m_s, real g) { return omega_e * spee
 
 WaveLoadSolver::WaveLoadSolver(UnsteadyDomain domain, bool antisymmetric, Vec3 propeller_m)
     : domain_(std::move(domain)), propeller_m_(std::move(propeller_m)) {
+  {
+    // Each operator keeps six real n x n blocks (three free-surface parts, three hull
+    // rows); each frequency's system is one complex n x n.
+    const auto n = std::size_t(domain_.hull.panel_count()) + domain_.source_points.size();
+    const std::size_t operators = domain_.half_domain && antisymmetric ? 2 : 1;
+    require_memory(dense_matrix_bytes(n, n, 3 * operators + 2),
+                   fmt::format("the unsteady problem ({} hull panels and {} free-surface sources{})",
+                               domain_.hull.panel_count(), domain_.source_points.size(),
+                               operators == 2 ? ", symmetric and antisymmetric" : ""),
+                   "use fewer free-surface cells (steady.free_surface) or hull panels (numerics.hull_panels)");
+  }
   for (Index i = 0; i < domain_.hull.panel_count(); ++i) wetted_surface_m2_ += domain_.hull.areas()[size_t(i)];
   if (domain_.half_domain) {
     wetted_surface_m2_ *= 2;

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "bem/dense_lu.hpp"
+#include "core/memory_budget.hpp"
 #include "core/stopwatch.hpp"
 #include "geometry/hydrostatics.hpp"
 #include "kernels/assembly.hpp"
@@ -233,6 +234,17 @@ SteadySolution solve_steady(const SteadyProblem& problem, const SteadyOptions& o
   result.options = options;
   FreeSurfaceGrid grid = free_surface_grid_for(problem, options);
   result.warnings = grid.check(wavelength);
+  {
+    // The assembly holds the system, its free-surface rows and the nine influence blocks
+    // of SurfaceInfluence at once: n x n plus ten n x nf (the factorisation works in place).
+    const auto nh = std::size_t(problem.hull->mesh(problem.static_attitude, Waterline{}, problem.hull_mesh)
+                                    .mesh.panel_count());
+    const auto nf = std::size_t(grid.size()), n = nh + nf;
+    require_memory(dense_matrix_bytes(n, n) + dense_matrix_bytes(n, nf, 10),
+                   fmt::format("the steady problem ({} hull panels and {} free-surface cells)", nh, nf),
+                   "use fewer free-surface cells (steady.free_surface: points_per_wavelength, the extents, "
+                   "transverse_growth) or hull panels (numerics.hull_panels)");
+  }
 
   std::vector<real> zeta(size_t(grid.size()), 0.0);
   Attitude attitude = problem.static_attitude;

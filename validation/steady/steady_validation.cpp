@@ -298,6 +298,9 @@ struct Plan {
   real profile_points_per_wavelength = 25;
   std::vector<GridLevel> wigley_levels, s175_levels;
   GridLevel s175_paper{0, 35, 18};  ///< points per wavelength chosen to match the paper's cells
+  /// Grid-convergence levels only: cap on the free-surface cell width in spacings
+  /// (FreeSurfaceGridOptions::max_width_spacings; 0 = the default, no cap).
+  real grid_convergence_width_cap = 0;
 };
 
 Plan full_plan() {
@@ -643,7 +646,7 @@ void add_level_row(std::vector<Row>& rows, std::vector<std::string>& summary, co
 void grid_convergence_sweep(std::vector<Row>& rows, std::vector<std::string>& summary,
                             const std::string& name, const std::vector<GridLevel>& levels,
                             const std::function<SteadyProblem(const GridLevel&)>& problem_for,
-                            const SteadyOptions& base) {
+                            const SteadyOptions& base, real width_cap) {
   std::optional<LevelResult> previous;
   for (size_t i = 0; i < levels.size(); ++i) {
     const SteadyProblem problem = problem_for(levels[i]);
@@ -653,6 +656,7 @@ void grid_convergence_sweep(std::vector<Row>& rows, std::vector<std::string>& su
     // The levels are set by points per wavelength alone: the default floor of 30 cells along
     // the hull would give the two coarse levels the same free surface.
     options.grid.cells_along_hull = 0;
+    if (width_cap > 0) options.grid.max_width_spacings = width_cap;
     const Run run = solve(problem, options,
                           fmt::format("grid convergence {} level {} ({} ppw, hull {}x{})", name, i + 1,
                                       levels[i].points_per_wavelength, levels[i].length_panels,
@@ -674,15 +678,20 @@ std::vector<std::string> run_grid_convergence(const Plan& plan, const fs::path& 
                                classic_wigley(10, 1.6, 0.30, l.length_panels, l.girth_panels));
                            return wigley->problem;
                          },
-                         SteadyOptions{});
+                         SteadyOptions{}, plan.grid_convergence_width_cap);
   const S175Case s175 = load_s175();
   grid_convergence_sweep(rows, summary, "s175_fn0275", plan.s175_levels,
                          [&](const GridLevel& l) { return s175_problem(s175, l.length_panels, l.girth_panels); },
-                         s175.spec.steady);
+                         s175.spec.steady, plan.grid_convergence_width_cap);
   write_csv(folder / "grid_convergence.csv",
             {"Seakeep steady validation: grid convergence of the nonlinear solution (free sinkage and trim, "
              "default SteadyOptions but points_per_wavelength, and no floor on the cells along the hull "
-             "(cells_along_hull 0, so that points_per_wavelength alone sets each level)), " + quick_note(plan),
+             "(cells_along_hull 0, so that points_per_wavelength alone sets each level)), " +
+                 (plan.grid_convergence_width_cap > 0
+                      ? fmt::format("free-surface cell widths capped at {} spacings (--max-cell-width-spacings), ",
+                                    plan.grid_convergence_width_cap)
+                      : std::string("no cap on the free-surface cell widths, ")) +
+                 quick_note(plan),
              "wigley_fn030: classic Wigley, L = 1 m, L/B = 10, B/T = 1.6, Fn 0.30; mass rho * panel volume, CG "
              "over the centre of buoyancy; Cw reference area the exact wetted surface",
              "s175_fn0275: examples/s175.yaml (read_case_file, load_hull; its Fn, environment and CG); mass "
@@ -827,22 +836,27 @@ int main(int argc, char** argv) {
   fs::path folder;
   bool quick = false;
   std::string only;
+  real width_cap = 0;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--quick") quick = true;
     else if (arg == "--part" && i + 1 < argc) only = argv[++i];
+    else if (arg == "--max-cell-width-spacings" && i + 1 < argc) width_cap = std::stod(argv[++i]);
     else if (folder.empty() && !arg.empty() && arg[0] != '-') folder = arg;
     else {
-      std::cerr << "usage: steady_validation OUTPUT_FOLDER [--quick] [--part NAME]\n";
+      std::cerr << "usage: steady_validation OUTPUT_FOLDER [--quick] [--part NAME] "
+                   "[--max-cell-width-spacings W]\n";
       return 2;
     }
   }
   if (folder.empty()) {
-    std::cerr << "usage: steady_validation OUTPUT_FOLDER [--quick] [--part NAME]\n";
+    std::cerr << "usage: steady_validation OUTPUT_FOLDER [--quick] [--part NAME] "
+                   "[--max-cell-width-spacings W]\n";
     return 2;
   }
   fs::create_directories(folder);
-  const Plan plan = quick ? quick_plan() : full_plan();
+  Plan plan = quick ? quick_plan() : full_plan();
+  plan.grid_convergence_width_cap = width_cap;
   std::cout << "Seakeep steady validation into " << folder.string() << " (" << quick_note(plan) << ")\n";
 
   const std::vector<Part> parts = {{"thin_ship", run_thin_ship},
