@@ -62,7 +62,8 @@ TEST(CliRun, WritesRaosCoefficientsExcitationAndSummary) {
   EXPECT_EQ(first_data_header(read_all(out / "coefficients.csv")),
             "variant,omega_e_rad_s,radiating_mode,influenced_mode,added_mass,damping");
   EXPECT_EQ(first_data_header(read_all(out / "excitation.csv")),
-            "variant,heading_deg,omega_rad_s,omega_e_rad_s,mode,amplitude,phase_deg");
+            "variant,heading_deg,omega_rad_s,omega_e_rad_s,mode,amplitude,phase_deg,froude_krylov_amplitude,"
+            "froude_krylov_phase_deg");
   const auto j = nlohmann::json::parse(std::ifstream(out / "summary.json"));
   for (const char* key : {"axes", "time_factor", "phase_reference", "normalisation", "reference_point",
                           "split_at_speed"})

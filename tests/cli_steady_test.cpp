@@ -59,7 +59,12 @@ TEST(CliSteady, WigleyExampleConvergesAndWritesItsResults) {
   for (const auto& step : j["history"]) {
     EXPECT_LE(step["min_vertical_acceleration_m_s2"].get<double>(), 0.0);
     EXPECT_GT(step["min_vertical_acceleration_m_s2"].get<double>(), -0.5 * 9.81);
+    EXPECT_EQ(step["largest_change_at_m"].size(), 2u);
   }
+  // The step limit acts after the Kelvin step only, and a converged step is not one it held
+  // back (else the small last change would be the limit's, not the iteration's).
+  EXPECT_EQ(j["history"].front()["limited_cells"].get<int>(), 0);
+  EXPECT_EQ(j["history"].back()["limited_cells"].get<int>(), 0);
 
   const std::string profile = read_all(out / "wave_profile.csv");
   EXPECT_NE(profile.find("\nx_m,zeta_m\n"), std::string::npos);

@@ -84,16 +84,21 @@ void write_coefficients_csv(std::ostream& out, const SeakeepingRun& run, const s
 void write_excitation_csv(std::ostream& out, const SeakeepingRun& run, const std::string& title) {
   header(out, run, title,
          "exciting force (incident + diffraction) about the centre of gravity per metre of wave amplitude: N/m "
-         "(surge, sway, heave), N m/m (roll, pitch, yaw)");
-  out << "variant,heading_deg,omega_rad_s,omega_e_rad_s,mode,amplitude,phase_deg\n";
+         "(surge, sway, heave), N m/m (roll, pitch, yaw); froude_krylov_*: its incident-wave part alone (the "
+         "undisturbed wave's pressure on the hull, with the steady velocity's convective term at speed); the "
+         "difference is the diffraction force");
+  out << "variant,heading_deg,omega_rad_s,omega_e_rad_s,mode,amplitude,phase_deg,froude_krylov_amplitude,"
+         "froude_krylov_phase_deg\n";
   for (const FrequencyResult& r : run.results) {
     if (!r.motions) continue;
     const bool symmetric_only = !r.motions->loads.antisymmetric_solved;
     for (int m = 0; m < 6; ++m) {
       if (symmetric_only && m % 2 == 1) continue;
       const complex f = r.motions->exciting_force_cog[m];
-      out << fmt::format("{},{:g},{:.8g},{:.8g},{},{:.8g},{:.4f}\n", to_string(r.variant), r.heading_deg,
-                         r.omega_rad_s, r.omega_e_rad_s, mode_name(m), std::abs(f), phase_deg(f));
+      const complex fk = r.motions->froude_krylov_force_cog[m];
+      out << fmt::format("{},{:g},{:.8g},{:.8g},{},{:.8g},{:.4f},{:.8g},{:.4f}\n", to_string(r.variant),
+                         r.heading_deg, r.omega_rad_s, r.omega_e_rad_s, mode_name(m), std::abs(f), phase_deg(f),
+                         std::abs(fk), phase_deg(fk));
     }
   }
 }

@@ -85,6 +85,8 @@ json steady_summary_json(const SteadySolution& s) {
                        {"trim_deg", (it.attitude.trim_rad - s.problem.static_attitude.trim_rad) * rad_to_deg},
                        {"wave_resistance_N", it.wave_resistance_N},
                        {"min_vertical_acceleration_m_s2", it.min_vertical_acceleration_m_s2},
+                       {"largest_change_at_m", {it.largest_change_at_m.x(), it.largest_change_at_m.y()}},
+                       {"limited_cells", it.limited_cells},
                        {"regrid_s", it.regrid_s},
                        {"assembly_s", it.assembly_s},
                        {"factorisation_s", it.factorisation_s},

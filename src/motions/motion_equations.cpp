@@ -46,6 +46,7 @@ MotionResult solve_motions(const WaveLoads& loads, const MassProperties& mass, c
   out.added_mass_cog = t.transpose() * a_origin * t;
   out.damping_cog = t.transpose() * b_origin * t;
   out.exciting_force_cog = t.transpose().cast<complex>() * loads.exciting_force();
+  out.froude_krylov_force_cog = t.transpose().cast<complex>() * loads.incident_force;
   return out;
 }
 

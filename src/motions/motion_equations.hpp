@@ -28,6 +28,8 @@ struct MotionResult {
   Mat6 added_mass_cog = Mat6::Zero();
   Mat6 damping_cog = Mat6::Zero();
   Vec6c exciting_force_cog = Vec6c::Zero();  ///< forces and moments about the centre of gravity
+  /// Its incident-wave (Froude-Krylov) part; the rest is diffraction.
+  Vec6c froude_krylov_force_cog = Vec6c::Zero();
   /// Surge damping the correction adds, R' - (1-t)(1-w) T' (0 without it).
   real surge_correction_damping_N_s_m = 0;
 };

@@ -316,11 +316,18 @@ SteadySolution solve_steady(const SteadyProblem& problem, const SteadyOptions& o
       step.min_vertical_acceleration_m_s2 = std::min(step.min_vertical_acceleration_m_s2, a_z);
       const real slope = std::max(0.5 * g, g + a_z);
       zeta_new[i] = zeta[i] - residual / slope;
-      raw_change = std::max(raw_change, std::abs(zeta_new[i] - zeta[i]));
+      const real wanted = std::abs(zeta_new[i] - zeta[i]);
+      if (wanted > raw_change) {
+        raw_change = wanted;
+        step.largest_change_at_m = points[i].head<2>();
+      }
       // After the Kelvin step the surface moves by at most step_limit per step: a larger
       // move carries the collocation points far through the near field of the sources
       // the old flow was solved with.
-      if (k > 0 && step_limit > 0) zeta_new[i] = zeta[i] + std::clamp(zeta_new[i] - zeta[i], -step_limit, step_limit);
+      if (k > 0 && step_limit > 0 && wanted > step_limit) {
+        zeta_new[i] = zeta[i] + std::clamp(zeta_new[i] - zeta[i], -step_limit, step_limit);
+        ++step.limited_cells;
+      }
     }
     HullLoads loads = hull_loads(new_flow, hull_points, U, rho, g);
     step.evaluation_s = seconds_since(t);

@@ -73,6 +73,10 @@ struct SteadyIteration {
   /// about, over the free surface (0 for the Kelvin step): a Stokes wave breaks at
   /// a_z = -g/2, where the steady problem has no solution (docs/free-surface.md).
   real min_vertical_acceleration_m_s2 = 0;
+  /// Where the surface wanted to move most this step (x, y of that cell, m), and how many
+  /// cells the step limit held back: where an iteration starts to run away.
+  Vec2 largest_change_at_m = Vec2::Zero();
+  int limited_cells = 0;
   real regrid_s = 0, assembly_s = 0, factorisation_s = 0, evaluation_s = 0;
   real total_s() const { return regrid_s + assembly_s + factorisation_s + evaluation_s; }
 };

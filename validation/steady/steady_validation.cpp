@@ -308,7 +308,7 @@ Plan full_plan() {
   p.thin_ship = {{0.30, {30, 60, 90, 130}}, {0.35, {30, 60, 90, 130}}, {0.40, {30, 60, 90, 130}}};
   p.wigley_cw_points_per_wavelength = {15, 25};
   p.profile_points_per_wavelength = 25;
-  p.wigley_levels = {{12, 28, 6}, {17, 40, 8}, {24, 56, 11}};
+  p.wigley_levels = {{12, 28, 6}, {17, 40, 8}, {24, 56, 11}, {34, 80, 16}};
   p.s175_levels = {{10, 40, 14}, {14, 60, 20}, {20, 84, 28}};
   return p;
 }
@@ -830,6 +830,26 @@ struct PartOutcome {
   std::vector<std::string> summary;
 };
 
+/// A --part run's times in place of that part's row of an earlier run_times.csv, the
+/// other parts' rows kept, so one rerun part does not wipe the record of the others.
+std::vector<Row> merged_with_earlier_times(const fs::path& file, const std::vector<Row>& rerun) {
+  std::vector<Row> merged;
+  std::ifstream in(file);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#' || line.rfind("part,", 0) == 0 || line.rfind("total,", 0) == 0) continue;
+    Row row;
+    std::istringstream fields(line);
+    for (std::string field; std::getline(fields, field, ',');) row.push_back(field);
+    if (row.size() != 3) continue;
+    const auto again = std::find_if(rerun.begin(), rerun.end(), [&](const Row& r) { return r[0] == row[0]; });
+    merged.push_back(again == rerun.end() ? row : *again);
+  }
+  for (const Row& r : rerun)
+    if (std::none_of(merged.begin(), merged.end(), [&](const Row& m) { return m[0] == r[0]; })) merged.push_back(r);
+  return merged;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -890,7 +910,14 @@ int main(int argc, char** argv) {
 
   std::vector<Row> times;
   for (const PartOutcome& o : outcomes) times.push_back({o.name, num(o.seconds, 4), o.status});
-  times.push_back({"total", num(total.seconds(), 4), failed ? "some parts failed" : "ok"});
+  if (!only.empty()) times = merged_with_earlier_times(folder / "run_times.csv", times);
+  real total_seconds = 0;
+  bool all_ok = true;
+  for (const Row& t : times) {
+    total_seconds += std::stod(t[1]);
+    all_ok = all_ok && t[2] == "ok";
+  }
+  times.push_back({"total", num(total_seconds, 4), all_ok ? "ok" : "some parts failed"});
   write_csv(folder / "run_times.csv",
             {"Seakeep steady validation: wall time of each part, s (" + quick_note(plan) + ")"},
             {"part", "seconds", "status"}, times);
