@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # One-at-a-time sensitivity runs behind docs/validation.md sec. 5.5 and 5.7: copies of the
 # validation cases with one key changed, each run and its figure printed.
-#   - Journee's Wigley III, Fn 0.3: heave RAO at lambda/L 1.25 and 1.384 on the case's grid,
-#     with 21 cells per Kelvin wavelength, and with 60 x 18 hull panels; the restrained
+#   - Journee's Wigley III, Fn 0.3: heave RAO at lambda/L 1.25 and 1.384, and the mean error
+#     of the restrained heave force, on the case's grid, with 21 cells per Kelvin
+#     wavelength, and with 60 x 18 hull panels; the restrained
 #     model's heave force and pitch moment of the fixed_attitude variant (sinkage and trim
 #     held at rest) beside the full variant's;
 #   - S-175, full variant, from the medium grid level (validation/seakeeping/cases/): the
@@ -56,6 +57,9 @@ run_copy "$wigley" "$only_full; s/^  attitude: free$/  attitude: free\n  free_su
 run_copy "$wigley" "$only_full; s/^    length: 40$/    length: 60/; s/^    girth: 12$/    girth: 18/" wigley3_hull60x18
 for name in wigley3_case_grid wigley3_fs21 wigley3_hull60x18; do
   echo "Wigley III Fn 0.3, $name: heave/A $(heave_at "$runs/$name" "1.25 1.384")"
+  # The restrained heave force's mean |error| on the same grids: is its miss the grid's?
+  /usr/bin/python3 validation/seakeeping/compare_wigley3.py "$runs/$name" --tables "$runs/${name}_tables" --no-plots |
+    awk '/^Summary/ { s = 1 } s && $1 == "heave_force" { print "  mean |error| (%), ours and PDStrip: " $0 }'
 done
 
 run_copy "$wigley" 's/^  variants: \[full, classical\]$/  variants: [full, fixed_attitude]/' wigley3_fixed_attitude

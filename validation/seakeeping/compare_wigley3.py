@@ -133,6 +133,22 @@ class Particulars:
         self.rhoV = RHO * self.V_tab                                       # Journée's rho Vol
         self.C33 = RHO * G * self.Awp
         self.C55 = RHO * G * (self.I_L + self.V * self.z_B - self.V * Z_G)
+        self._eta = eta
+
+    def froude_krylov_heave(self, k):
+        """|X3|/(C33 zeta_a) of the undisturbed head wave on the hull at rest: by the
+        divergence theorem, rho g [int_wp cos(kx) dA - k int_V e^{kz} cos(kx) dV] / C33
+        (the hull is symmetric fore and aft, so the sine parts cancel)."""
+        xi, wx = np.polynomial.legendre.leggauss(80)
+        zt, wz = np.polynomial.legendre.leggauss(40)
+        zt, wz = 0.5 * (zt + 1), 0.5 * wz
+        hx = self.L / 2
+        x = hx * xi
+        waterplane = np.sum(wx * self.B * self._eta(xi, 0.0) * np.cos(k * x)) * hx
+        X, Z = np.meshgrid(xi, zt, indexing="ij")
+        dV = np.outer(wx, wz) * self.B * self._eta(X, Z) * hx * self.d
+        volume = np.sum(dV * np.exp(-k * Z * self.d) * np.cos(k * hx * X))
+        return float(RHO * G * (waterplane - k * volume) / self.C33)
 
 
 # ------------------------------------------------------------------------ reference data
@@ -275,6 +291,9 @@ def load_run(folder, hull):
             lam = 2 * math.pi * G / (w * w) / hull.L
             if m == 2:
                 add(r["variant"], "heave_force", lam, num(r["amplitude"]) / hull.C33)
+                if "froude_krylov_amplitude" in r:  # the incident-wave part alone
+                    add(r["variant"], "heave_force_froude_krylov", lam,
+                        num(r["froude_krylov_amplitude"]) / hull.C33)
             elif m == 4:
                 add(r["variant"], "pitch_moment", lam, num(r["amplitude"]) / (w * w / G * hull.C55))
     else:
@@ -399,6 +418,35 @@ def print_tables(rows, summary):
         print(f"{s['quantity']:<13}{fmt_fn(s['Fn']):>5} {s['variant'] or '-':<20}{s['points']:>7}"
               f"{pct(s['ours_mean_abs_error_pct']):>9}{pct(s['pdstrip_mean_abs_error_pct']):>9}"
               + ("" if s["ours_points"] in (0, s["points"]) else f"   (ours at {s['ours_points']} points)"))
+
+
+def print_heave_force_split(ref, runs, hull):
+    """The restrained heave force at the measured wavelengths against the exact Froude-Krylov
+    force of the hull at rest (the undisturbed wave alone): how much of it the rest of the
+    problem (diffraction, and at speed the steady-flow terms) takes off, in ours, in the
+    experiment and in PDStrip. Our own Froude-Krylov part beside it; the classical variant's
+    is the exact one to 0.1 % (tests/froude_krylov_test.cpp)."""
+    lines = []
+    for run in runs:
+        fn = round(run["Fn"], 2)
+        points = ref["experiment"].get(("heave_force", fn))
+        pd_curve = ref["pdstrip"].get(("heave_force", fn))
+        for variant, curves in run["variants"].items():
+            fk, total = curves.get("heave_force_froude_krylov"), curves.get("heave_force")
+            if not points or fk is None or total is None:
+                continue
+            for x, e in points:
+                exact = hull.froude_krylov_heave(2 * math.pi / (x * hull.L))
+                f, t, p = at(fk, x), at(total, x), at(pd_curve, x)
+                lines.append(f"{fmt_fn(fn):>5} {variant:<16}{fmt(x):>7}{fmt(exact):>9}{fmt(f):>9}{fmt(t):>9}"
+                             f"{fmt(e):>9}{fmt(p):>9}{100 * (1 - t / exact):>9.1f}{100 * (1 - e / exact):>9.1f}"
+                             f"{100 * (1 - p / exact):>9.1f}")
+    if lines:
+        print("\nHeave force |X3|/(C33 zeta_a) against the exact Froude-Krylov force on the hull at rest "
+              "(FK exact); 'off': % of it that the whole force is below it")
+        print(f"{'Fn':>5} {'variant':<16}{'lam/L':>7}{'FK exact':>9}{'our FK':>9}{'ours':>9}{'exper.':>9}"
+              f"{'PDStrip':>9}{'off ours':>9}{'off exp.':>9}{'off PDS':>9}")
+        print("\n".join(lines))
 
 
 def write_tables(folder, rows, summary, ref, runs, hull):
@@ -587,6 +635,7 @@ def main():
     rows = build_tables(ref, runs)
     summary = summarise(rows)
     print_tables(rows, summary)
+    print_heave_force_split(ref, runs, hull)
     if not runs:
         print("\n(no results folders: nothing written)")
         return
