@@ -317,7 +317,7 @@ SteadySolution solve_steady(const SteadyProblem& problem, const SteadyOptions& o
       const real slope = std::max(0.5 * g, g + a_z);
       zeta_new[i] = zeta[i] - residual / slope;
       const real wanted = std::abs(zeta_new[i] - zeta[i]);
-      if (wanted > raw_change) {
+      if (!(wanted <= raw_change)) {  // NaN too, so the divergence check sees it
         raw_change = wanted;
         step.largest_change_at_m = points[i].head<2>();
       }
