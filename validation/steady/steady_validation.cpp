@@ -2,11 +2,14 @@
 // thin-ship integral, the IHI wave profile on the Wigley hull, its own grid convergence, and
 // the S-175 at about the resolution of Bertram & Thiart (1998).
 //
-// Usage: steady_validation OUTPUT_FOLDER [--quick]
+// Usage: steady_validation OUTPUT_FOLDER [--quick] [--part NAME]
+//                          [--max-cell-width-spacings W] [--transverse-growth G]
 // Writes into OUTPUT_FOLDER: thin_ship.csv, wigley_cw.csv, wigley_profile_fn025.csv,
 // wigley_profile_summary.csv, grid_convergence.csv, s175_paper.csv, s175_paper_history.csv
 // and run_times.csv. --quick runs coarser grids and fewer cases, to try the program out;
-// its numbers are not validation results.
+// its numbers are not validation results. --part runs one part (thin_ship, wigley_cw,
+// wigley_profile_fn025, grid_convergence, s175_paper). The last two options change the
+// free-surface cells of the grid-convergence levels only (docs/validation.md sec. 4.7).
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -301,6 +304,9 @@ struct Plan {
   /// Grid-convergence levels only: cap on the free-surface cell width in spacings
   /// (FreeSurfaceGridOptions::max_width_spacings; 0 = the default, no cap).
   real grid_convergence_width_cap = 0;
+  /// Grid-convergence levels only: transverse growth of the free-surface cells (0 = the
+  /// default; 1 = square cells across the whole width).
+  real grid_convergence_transverse_growth = 0;
 };
 
 Plan full_plan() {
@@ -646,7 +652,7 @@ void add_level_row(std::vector<Row>& rows, std::vector<std::string>& summary, co
 void grid_convergence_sweep(std::vector<Row>& rows, std::vector<std::string>& summary,
                             const std::string& name, const std::vector<GridLevel>& levels,
                             const std::function<SteadyProblem(const GridLevel&)>& problem_for,
-                            const SteadyOptions& base, real width_cap) {
+                            const SteadyOptions& base, real width_cap, real transverse_growth) {
   std::optional<LevelResult> previous;
   for (size_t i = 0; i < levels.size(); ++i) {
     const SteadyProblem problem = problem_for(levels[i]);
@@ -657,6 +663,7 @@ void grid_convergence_sweep(std::vector<Row>& rows, std::vector<std::string>& su
     // the hull would give the two coarse levels the same free surface.
     options.grid.cells_along_hull = 0;
     if (width_cap > 0) options.grid.max_width_spacings = width_cap;
+    if (transverse_growth > 0) options.grid.transverse_growth = transverse_growth;
     const Run run = solve(problem, options,
                           fmt::format("grid convergence {} level {} ({} ppw, hull {}x{})", name, i + 1,
                                       levels[i].points_per_wavelength, levels[i].length_panels,
@@ -678,11 +685,13 @@ std::vector<std::string> run_grid_convergence(const Plan& plan, const fs::path& 
                                classic_wigley(10, 1.6, 0.30, l.length_panels, l.girth_panels));
                            return wigley->problem;
                          },
-                         SteadyOptions{}, plan.grid_convergence_width_cap);
+                         SteadyOptions{}, plan.grid_convergence_width_cap,
+                         plan.grid_convergence_transverse_growth);
   const S175Case s175 = load_s175();
   grid_convergence_sweep(rows, summary, "s175_fn0275", plan.s175_levels,
                          [&](const GridLevel& l) { return s175_problem(s175, l.length_panels, l.girth_panels); },
-                         s175.spec.steady, plan.grid_convergence_width_cap);
+                         s175.spec.steady, plan.grid_convergence_width_cap,
+                         plan.grid_convergence_transverse_growth);
   write_csv(folder / "grid_convergence.csv",
             {"Seakeep steady validation: grid convergence of the nonlinear solution (free sinkage and trim, "
              "default SteadyOptions but points_per_wavelength, and no floor on the cells along the hull "
@@ -691,6 +700,10 @@ std::vector<std::string> run_grid_convergence(const Plan& plan, const fs::path& 
                       ? fmt::format("free-surface cell widths capped at {} spacings (--max-cell-width-spacings), ",
                                     plan.grid_convergence_width_cap)
                       : std::string("no cap on the free-surface cell widths, ")) +
+                 (plan.grid_convergence_transverse_growth > 0
+                      ? fmt::format("transverse growth {} (--transverse-growth), ",
+                                    plan.grid_convergence_transverse_growth)
+                      : std::string()) +
                  quick_note(plan),
              "wigley_fn030: classic Wigley, L = 1 m, L/B = 10, B/T = 1.6, Fn 0.30; mass rho * panel volume, CG "
              "over the centre of buoyancy; Cw reference area the exact wetted surface",
@@ -856,27 +869,29 @@ int main(int argc, char** argv) {
   fs::path folder;
   bool quick = false;
   std::string only;
-  real width_cap = 0;
+  real width_cap = 0, transverse_growth = 0;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--quick") quick = true;
     else if (arg == "--part" && i + 1 < argc) only = argv[++i];
     else if (arg == "--max-cell-width-spacings" && i + 1 < argc) width_cap = std::stod(argv[++i]);
+    else if (arg == "--transverse-growth" && i + 1 < argc) transverse_growth = std::stod(argv[++i]);
     else if (folder.empty() && !arg.empty() && arg[0] != '-') folder = arg;
     else {
       std::cerr << "usage: steady_validation OUTPUT_FOLDER [--quick] [--part NAME] "
-                   "[--max-cell-width-spacings W]\n";
+                   "[--max-cell-width-spacings W] [--transverse-growth G]\n";
       return 2;
     }
   }
   if (folder.empty()) {
     std::cerr << "usage: steady_validation OUTPUT_FOLDER [--quick] [--part NAME] "
-                   "[--max-cell-width-spacings W]\n";
+                   "[--max-cell-width-spacings W] [--transverse-growth G]\n";
     return 2;
   }
   fs::create_directories(folder);
   Plan plan = quick ? quick_plan() : full_plan();
   plan.grid_convergence_width_cap = width_cap;
+  plan.grid_convergence_transverse_growth = transverse_growth;
   std::cout << "Seakeep steady validation into " << folder.string() << " (" << quick_note(plan) << ")\n";
 
   const std::vector<Part> parts = {{"thin_ship", run_thin_ship},
