@@ -12,7 +12,7 @@
 #     pitch samples (omega sqrt(L/g) 2.0-2.4) of the classical and full variants against the
 #     free-surface spacing alone (10.6-21 cells per Kelvin wavelength, the medium hull),
 #     with the default graded cells and with square cells across the whole width.
-# Running time: about 14 min once built. Copies go next to their originals (their paths are
+# Running time: about 15 min once built. Copies go next to their originals (their paths are
 # relative to their folder) and are removed at the end.
 #
 # Usage: scripts/validate-seakeeping-sensitivity.sh
@@ -99,19 +99,22 @@ largest() {
   awk -F, -v mode="$2" '$8 == mode && $9 > best { best = $9 } END { printf "%.3f", best }' "$1/raos.csv"
 }
 narrow='s/^  omega_nd: {from: 1.8, to: 2.7, step: 0.05}$/  omega_nd: {from: 2.0, to: 2.4, step: 0.05}/; s/^    cells_along_hull: 30$/    cells_along_hull: 2/'
-# Then the same with square cells across the whole width (transverse_growth 1) and with
-# half the default grading (1.04, classical only).
+# Then the same with square cells across the whole width (transverse_growth 1), with half
+# the default grading (1.04, classical only) and with square cells out to 0.3 Lpp only
+# (square_band_lengths, classical only).
 square='s/^    cells_along_hull: 2$/    cells_along_hull: 2\n    transverse_growth: 1.0/'
 half='s/^    cells_along_hull: 2$/    cells_along_hull: 2\n    transverse_growth: 1.04/'
-for cells in graded square half-graded; do
+band='s/^    cells_along_hull: 2$/    cells_along_hull: 2\n    square_band_lengths: 0.3/'
+for cells in graded square half-graded square-band; do
   for variant in classical full; do
     for ppw in 10.6 12 13 14 15 16 17 18 19 21; do
       [[ $variant == full && ! " 12 14 15 17 19 " == *" $ppw "* ]] && continue
       [[ $cells != graded && $variant == classical && ! " 13 15 17 19 21 " == *" $ppw "* ]] && continue
-      [[ $cells == half-graded && $variant == full ]] && continue
+      [[ ( $cells == half-graded || $cells == square-band ) && $variant == full ]] && continue
       edit="s/^  variants: \[full, classical\]$/  variants: [$variant]/; $narrow; s/^    points_per_wavelength: 15$/    points_per_wavelength: $ppw/"
       [[ $cells == square ]] && edit="$edit; $square"
       [[ $cells == half-graded ]] && edit="$edit; $half"
+      [[ $cells == square-band ]] && edit="$edit; $band"
       name="s175_medium_${variant}_${cells}_ppw$ppw"
       run_copy "$medium" "$edit" "$name"
       echo "S-175 medium hull, $variant, $cells cells, $ppw per Kelvin wavelength: largest heave/A $(largest "$runs/$name" heave), pitch/(kA) $(largest "$runs/$name" pitch)"

@@ -1,5 +1,5 @@
-// The free-surface grid's transverse cells: square at the hull, growing outward, and no
-// wider than the cap when one is set.
+// The free-surface grid's transverse cells: square at the hull, growing outward, no wider
+// than the cap when one is set, and square across the band next to the hull when one is.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -32,6 +32,25 @@ TEST(FreeSurfaceGrid, OuterCellsGrowUnlessCapped) {
   EXPECT_LT(widest_cell(capped), 2.1 * dx);
   EXPECT_NEAR(capped.cell_width(0, 0), dx, 0.05 * dx);  // square at the hull either way
   EXPECT_GT(capped.rows(), grown.rows());
+}
+
+TEST(FreeSurfaceGrid, CellsStaySquareAcrossTheBandNextToTheHull) {
+  FreeSurfaceGridOptions options;
+  options.points_per_wavelength = 25;
+  options.square_band_lengths = 0.3;
+  const FreeSurfaceGrid banded(1.0, -0.5, 0.5, 0.1, options);
+  const real dx = banded.spacing_m();
+  // Column 0 lies behind the stern, where the inner edge is the centreline.
+  real y = 0;
+  int j = 0;
+  for (; y + banded.cell_width(0, j) <= 0.3 - 0.5 * dx; ++j) {
+    EXPECT_NEAR(banded.cell_width(0, j), dx, 0.05 * dx) << "row " << j;
+    y += banded.cell_width(0, j);
+  }
+  std::cout << "square band 0.3 L: " << j << " square rows of " << banded.rows() << ", widest "
+            << widest_cell(banded) / dx << " spacings\n";
+  EXPECT_GE(j, 10);                        // about 0.3 L / dx of them
+  EXPECT_GT(widest_cell(banded), 2 * dx);  // and growing beyond the band
 }
 
 }  // namespace

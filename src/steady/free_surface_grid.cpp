@@ -34,7 +34,7 @@ FreeSurfaceGrid::FreeSurfaceGrid(real length_m, real x_stern, real x_bow,
   while (total + width < y_outer_ || widths.empty()) {
     widths.push_back(width);
     total += width;
-    width *= options.transverse_growth;
+    if (total >= options.square_band_lengths * length_m) width *= options.transverse_growth;
     if (options.max_width_spacings > 0) width = std::min(width, options.max_width_spacings * dx_);
   }
   ny_ = int(widths.size());

@@ -29,6 +29,10 @@ struct FreeSurfaceGridOptions {
   /// collocation points (docs/free-surface.md); on the S-175 the outer widths move Cw and
   /// trim by 10-25 %.
   real max_width_spacings = 0;
+  /// Cells stay square (dx wide) out to this far from the centreline, in Lpp, before
+  /// they start to grow (0: they grow from the hull). Graded rows next to the hull make
+  /// the RAO peaks swing with the spacing (docs/validation.md sec. 5.7).
+  real square_band_lengths = 0;
   real source_height_spacings = 1.5;  ///< sources this many local spacings above the surface
 };
 
