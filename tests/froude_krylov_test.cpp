@@ -17,6 +17,7 @@
 #include <iostream>
 
 #include "core/gauss_legendre.hpp"
+#include "io/case_file.hpp"
 #include "motions/seakeeping_run.hpp"
 #include "support/case_problem.hpp"
 
@@ -55,6 +56,9 @@ ExactLoads exact_froude_krylov(double L, double B, double T, double rho, double 
 
 TEST(FroudeKrylov, WigleyIIIHeadSeasEqualsTheExactIntegral) {
   const testing::LoadedCase c = testing::load_case("examples/wigley3_journee.yaml");
+  const HullSpec hull = read_case_file(testing::source_dir() / "examples/wigley3_journee.yaml").hull;
+  const double beam = std::get<WigleyHullSpec>(hull.source).beam_m, draft = hull.draft_m;
+  const double rho = c.problem.rho;
   const CaseModel& model = c.model;
   const double L = model.length_m(), g = model.g();
   SteadyOptions steady;
@@ -69,8 +73,7 @@ TEST(FroudeKrylov, WigleyIIIHeadSeasEqualsTheExactIntegral) {
   ASSERT_EQ(run.results.size(), 2u);
   for (const FrequencyResult& r : run.results) {
     ASSERT_TRUE(r.motions) << r.skipped_because;
-    // The case's hull: 3 m x 0.3 m x 0.1875 m in fresh water (examples/wigley3_journee.yaml).
-    const ExactLoads exact = exact_froude_krylov(L, 0.3, 0.1875, 1000, g, r.wavenumber);
+    const ExactLoads exact = exact_froude_krylov(L, beam, draft, rho, g, r.wavenumber);
     const double heave = std::abs(r.motions->froude_krylov_force_cog[2]);
     const double pitch = std::abs(r.motions->froude_krylov_force_cog[4]);
     std::cout << "Wigley III, lambda/L " << 2 * pi / r.wavenumber / L << ": Froude-Krylov heave " << heave

@@ -29,12 +29,10 @@ SteadyOptions options_from(const CaseFile& spec, const SteadyArguments& argument
 void print_step(const SteadyIteration& it, const Attitude& at_rest) {
   fmt::print(stderr,
              "seakeep: step {:2d}  residual {:.3e}  sinkage {:+.4f} m  trim {:+.4f} deg  "
-             "R_w {:.4e} N  min a_z {:+.2f} m/s^2  largest change at x {:+.2f} y {:.2f} m ({} cells "
-             "limited)  {:.2f} s (regrid {:.2f}, assembly {:.2f}, LU {:.2f}, evaluation {:.2f})\n",
+             "R_w {:.4e} N  {}  {:.2f} s (regrid {:.2f}, assembly {:.2f}, LU {:.2f}, evaluation {:.2f})\n",
              it.iteration, it.residual, it.attitude.sinkage_m - at_rest.sinkage_m,
              (it.attitude.trim_rad - at_rest.trim_rad) * 180 / pi, it.wave_resistance_N,
-             it.min_vertical_acceleration_m_s2, it.largest_change_at_m.x(), it.largest_change_at_m.y(),
-             it.limited_cells,
+             describe_step_diagnostics(it),
              it.total_s(), it.regrid_s, it.assembly_s, it.factorisation_s, it.evaluation_s);
 }
 

@@ -120,10 +120,8 @@ SeakeepingRun run_seakeeping(const SteadyProblem& problem, const SteadyOptions& 
       say(fmt::format("steady flow for the {} variant{}", to_string(v),
                       so.free_attitude ? " (free sinkage and trim)" : " (sinkage and trim suppressed)"));
       b.steady = std::make_shared<const SteadySolution>(solve_steady(problem, so, [&](const SteadyIteration& it) {
-        say(fmt::format("  steady step {:2d}  residual {:.3e}  R_w {:.4e} N  min a_z {:+.2f} m/s^2  largest "
-                        "change at x {:+.1f} y {:.1f} m ({} cells limited)  {:.2f} s",
-                        it.iteration, it.residual, it.wave_resistance_N, it.min_vertical_acceleration_m_s2,
-                        it.largest_change_at_m.x(), it.largest_change_at_m.y(), it.limited_cells, it.total_s()));
+        say(fmt::format("  steady step {:2d}  residual {:.3e}  R_w {:.4e} N  {}  {:.2f} s", it.iteration,
+                        it.residual, it.wave_resistance_N, describe_step_diagnostics(it), it.total_s()));
       }));
       run.steady_s += seconds_since(t);
       if (!b.steady->converged)

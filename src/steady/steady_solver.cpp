@@ -181,6 +181,12 @@ real max_abs(const std::vector<real>& v) {
 
 }  // namespace
 
+std::string describe_step_diagnostics(const SteadyIteration& step) {
+  return fmt::format("min a_z {:+.2f} m/s^2  largest change at x {:+.2f} y {:.2f} m ({} cells limited)",
+                     step.min_vertical_acceleration_m_s2, step.largest_change_at_m.x(),
+                     step.largest_change_at_m.y(), step.limited_cells);
+}
+
 real kelvin_wavelength(real speed_m_s, real g) { return 2 * pi * speed_m_s * speed_m_s / g; }
 
 FreeSurfaceGrid free_surface_grid_for(const SteadyProblem& problem, const SteadyOptions& options) {

@@ -81,6 +81,10 @@ struct SteadyIteration {
   real total_s() const { return regrid_s + assembly_s + factorisation_s + evaluation_s; }
 };
 
+/// The step's diagnostics for a progress line: "min a_z ... m/s^2  largest change at x ...
+/// y ... m (N cells limited)".
+std::string describe_step_diagnostics(const SteadyIteration& step);
+
 struct SteadySolution {
   SteadyProblem problem;
   SteadyOptions options;
