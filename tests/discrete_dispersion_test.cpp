@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <functional>
 
 #include "steady/discrete_dispersion.hpp"
@@ -78,6 +79,73 @@ TEST(DiscreteDispersion, RaisedSourcesCarryTheKelvinWave) {
   // Half a spacing: no wave at all.
   EXPECT_TRUE(std::isnan(discrete_kelvin_wavenumber_2d(20, 0.5)));
   EXPECT_TRUE(std::isnan(discrete_kelvin_wavenumber_3d(20, 0.5)));
+}
+
+// The divergent waves. A Kelvin wave whose wavevector makes the angle theta with x has
+// k = k0 / cos^2 theta. The library's symbol (Poisson's formula) against a direct lattice sum
+// of the kernel U^2 G_xx + g G_z over the square grid, for an oblique plane wave: the root of
+// each in a bracket, by bisection.
+real real_space_oblique_symbol(real kx, real ky, real dx, real h) {
+  const int m = 200;  // the kernel falls off like 1/r^3; the oscillation does the rest
+  real sum = 0;
+  for (int i = -m; i <= m; ++i)
+    for (int j = -m; j <= m; ++j) {
+      const real x = i * dx, y = j * dx, r2 = x * x + y * y + h * h, r = std::sqrt(r2);
+      const real kernel = (3 * x * x / (r2 * r2 * r) - 1 / (r2 * r) + h / (r2 * r)) / (4 * pi);
+      sum += kernel * std::cos(kx * x + ky * y);
+    }
+  return sum;
+}
+
+real bisect(const std::function<real(real)>& f, real lo, real hi) {
+  for (int it = 0; it < 40; ++it) {
+    const real mid = 0.5 * (lo + hi);
+    ((f(lo) < 0) == (f(mid) < 0) ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+TEST(DiscreteDispersion, ObliqueSymbolAgreesWithRealSpaceSum) {
+  // Along x the Poisson symbol's root is the real-space one of discrete_kelvin_wavenumber_3d.
+  for (real ppw : {15.0, 30.0})
+    for (real height : {1.5, 2.0})
+      EXPECT_NEAR(discrete_kelvin_wavenumber_oblique(ppw, height, 0), discrete_kelvin_wavenumber_3d(ppw, height), 2e-5);
+  for (const real deg : {45.0, 70.0}) {
+    const real ppw = 33, height = 1.5, theta = deg * pi / 180;
+    const real dx = 2 * pi / ppw, h = height * dx, c = std::cos(theta), s = std::sin(theta), exact = 1 / (c * c);
+    const real poisson = discrete_kelvin_wavenumber_oblique(ppw, height, theta);
+    const real direct =
+        bisect([&](real k) { return real_space_oblique_symbol(k * c, k * s, dx, h); }, (poisson - 0.02) * exact,
+               (poisson + 0.02) * exact) / exact;
+    std::printf("oblique Kelvin wave, %.0f deg, %g cells per Kelvin wavelength, sources %.1f spacings up: "
+                "k*/k %.5f (Poisson), %.5f (real-space sum)\n", deg, ppw, height, poisson, direct);
+    EXPECT_NEAR(poisson, direct, 2e-4);
+  }
+}
+
+TEST(DiscreteDispersion, DivergentWavesNeedTwoSpacingsOnFineGrids) {
+  // k*/k of the Kelvin waves at angle theta, and the worst over the waves with at least 8
+  // cells per wavelength (the pre-solve check's measure).
+  const std::vector<real> angles = {0, 30, 45, 60, 70, 75};
+  for (const real height : {1.5, 2.0})
+    for (const real ppw : {15.0, 20.0, 25.0, 33.0, 40.0}) {
+      std::printf("sources %.1f spacings up, %2.0f cells per Kelvin wavelength: k*/k", height, ppw);
+      for (const real deg : angles) {
+        const real cells = ppw * std::pow(std::cos(deg * pi / 180), 2);
+        if (cells < 4) continue;  // beyond what the grid carries at all
+        std::printf("  %2.0f deg (%.1f cells) %.4f", deg, cells, discrete_kelvin_wavenumber_oblique(ppw, height, deg * pi / 180));
+      }
+      const ObliqueDispersionError e = worst_resolved_kelvin_wave(ppw, height, 8);
+      std::printf("; worst with 8+ cells (to %.0f deg) %.2f %% at %.0f deg\n", e.largest_theta_rad * 180 / pi,
+                  100 * e.worst_relative_error, e.at_theta_rad * 180 / pi);
+      if (height == 2.0) {
+        EXPECT_LT(e.worst_relative_error, 0.01) << ppw;
+      }
+    }
+  // The default (15 cells, 1.5 spacings) carries every wave it resolves within method.md's
+  // 1 %; on fine grids 1.5 spacings do not.
+  EXPECT_LT(worst_resolved_kelvin_wave(15, 1.5, 8).worst_relative_error, 0.01);
+  EXPECT_GT(worst_resolved_kelvin_wave(33, 1.5, 8).worst_relative_error, 0.01);
 }
 
 }  // namespace

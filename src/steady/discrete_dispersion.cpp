@@ -1,6 +1,8 @@
 #include "steady/discrete_dispersion.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "core/nearest_root.hpp"
@@ -63,6 +65,48 @@ real discrete_kelvin_wavenumber_3d(real points_per_wavelength, real height_over_
     kernel[static_cast<std::size_t>(i)] = row;
   }
   return kelvin_root(kernel, dx);
+}
+
+real kelvin_lattice_symbol(real kx, real ky, real dx, real h) {
+  // Images up to |n|, |l| = 8: the last ones are below exp(-16 pi h / dx) of the first.
+  const int images = 8;
+  const real step = 2 * pi / dx;
+  real sum = 0;
+  for (int n = -images; n <= images; ++n)
+    for (int l = -images; l <= images; ++l) {
+      const real qx = kx + step * n, qy = ky + step * l, q = std::hypot(qx, qy);
+      if (q == 0) continue;  // the mean of the sheet, not a wave
+      sum += (1 - qx * qx / q) * std::exp(-q * h) / 2;
+    }
+  return sum / (dx * dx);
+}
+
+real discrete_kelvin_wavenumber_oblique(real points_per_wavelength, real height_over_spacing, real theta_rad) {
+  const real dx = 2 * pi / points_per_wavelength, h = height_over_spacing * dx;
+  const real c = std::cos(theta_rad), s = std::sin(theta_rad);
+  const real exact = 1 / (c * c);
+  const real root = nearest_root([&](real k) { return kelvin_lattice_symbol(k * c, k * s, dx, h); }, 0.7 * exact,
+                                 1.3 * exact, exact, 400);
+  return root / exact;
+}
+
+ObliqueDispersionError worst_resolved_kelvin_wave(real points_per_wavelength, real height_over_spacing,
+                                                  real cells) {
+  ObliqueDispersionError e;
+  if (!(points_per_wavelength >= cells)) return e;  // not even the transverse wave
+  e.largest_theta_rad = std::acos(std::sqrt(cells / points_per_wavelength));
+  std::vector<real> angles;
+  for (real deg = 0; deg * pi / 180 < e.largest_theta_rad; deg += 1) angles.push_back(deg * pi / 180);
+  angles.push_back(e.largest_theta_rad);
+  for (const real theta : angles) {
+    const real k = discrete_kelvin_wavenumber_oblique(points_per_wavelength, height_over_spacing, theta);
+    const real error = std::isnan(k) ? std::numeric_limits<real>::infinity() : std::abs(k - 1);
+    if (error > e.worst_relative_error) {
+      e.worst_relative_error = error;
+      e.at_theta_rad = theta;
+    }
+  }
+  return e;
 }
 
 }  // namespace seakeep

@@ -9,6 +9,13 @@
 #include "steady/discrete_dispersion.hpp"
 
 namespace seakeep {
+namespace {
+
+/// A wave with this many cells per wavelength counts as resolved (as for the unsteady waves,
+/// which are within 1 % from 8 cells on at the default height).
+constexpr int resolved_cells_per_wave = 8;
+
+}  // namespace
 
 FreeSurfaceGrid::FreeSurfaceGrid(real length_m, real x_stern, real x_bow,
                                  real kelvin_wavelength_m, const FreeSurfaceGridOptions& options)
@@ -161,6 +168,18 @@ std::vector<std::string> FreeSurfaceGrid::check(real kelvin_wavelength_m) const 
         "{:.2f} spacings high is {} of g/U^2 (more than 1 % off; docs/free-surface.md)",
         ppw, options_.source_height_spacings,
         std::isnan(k) ? std::string("none") : fmt::format("{:.4f}", k)));
+  // The divergent waves the square cells resolve (8 or more cells per wavelength) are held
+  // to the same 1 %: at 1.5 spacings they miss it from about 20 cells per wavelength on.
+  const ObliqueDispersionError oblique =
+      worst_resolved_kelvin_wave(ppw, options_.source_height_spacings, resolved_cells_per_wave);
+  if (!(oblique.worst_relative_error <= 0.01))
+    findings.push_back(fmt::format(
+        "free surface: the divergent Kelvin waves this grid resolves ({} or more cells per wavelength, "
+        "up to {:.0f} deg off the x axis) are carried up to {:.1f} % off their wavenumber (at {:.0f} deg) with "
+        "sources {:.2f} spacings high; 2 spacings keep them within 1 % "
+        "(steady.free_surface.source_height_spacings; docs/free-surface.md)",
+        resolved_cells_per_wave, oblique.largest_theta_rad * 180 / pi, 100 * oblique.worst_relative_error,
+        oblique.at_theta_rad * 180 / pi, options_.source_height_spacings));
   return findings;
 }
 

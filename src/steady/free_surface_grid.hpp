@@ -85,7 +85,8 @@ class FreeSurfaceGrid {
   /// Cells per wavelength along x for a wave of length `wavelength_m`.
   real points_per_wavelength(real wavelength_m) const { return wavelength_m / dx_; }
   /// Non-fatal findings of the pre-solve check (too few points per wavelength, the
-  /// discrete wavenumber more than 1 % off at this resolution and source height).
+  /// discrete wavenumber of the transverse wave or of a resolved divergent wave more than
+  /// 1 % off at this resolution and source height).
   std::vector<std::string> check(real kelvin_wavelength_m) const;
 
  private:

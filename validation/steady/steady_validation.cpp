@@ -4,11 +4,12 @@
 //
 // Usage: steady_validation OUTPUT_FOLDER [--quick] [--part NAME]
 //                          [--max-cell-width-spacings W] [--transverse-growth G]
+//                          [--source-height-spacings H]
 // Writes into OUTPUT_FOLDER: thin_ship.csv, wigley_cw.csv, wigley_profile_fn025.csv,
 // wigley_profile_summary.csv, grid_convergence.csv, s175_paper.csv, s175_paper_history.csv
 // and run_times.csv. --quick runs coarser grids and fewer cases, to try the program out;
 // its numbers are not validation results. --part runs one part (thin_ship, wigley_cw,
-// wigley_profile_fn025, grid_convergence, s175_paper). The last two options change the
+// wigley_profile_fn025, grid_convergence, s175_paper). The last three options change the
 // free-surface cells of the grid-convergence levels only (docs/validation.md sec. 4.7).
 #include <fmt/format.h>
 
@@ -307,6 +308,9 @@ struct Plan {
   /// Grid-convergence levels only: transverse growth of the free-surface cells (0 = the
   /// default; 1 = square cells across the whole width).
   real grid_convergence_transverse_growth = 0;
+  /// Grid-convergence levels only: height of the free-surface sources in spacings (0 = the
+  /// default, FreeSurfaceGridOptions::source_height_spacings).
+  real grid_convergence_source_height = 0;
 };
 
 Plan full_plan() {
@@ -652,7 +656,8 @@ void add_level_row(std::vector<Row>& rows, std::vector<std::string>& summary, co
 void grid_convergence_sweep(std::vector<Row>& rows, std::vector<std::string>& summary,
                             const std::string& name, const std::vector<GridLevel>& levels,
                             const std::function<SteadyProblem(const GridLevel&)>& problem_for,
-                            const SteadyOptions& base, real width_cap, real transverse_growth) {
+                            const SteadyOptions& base, real width_cap, real transverse_growth,
+                            real source_height) {
   std::optional<LevelResult> previous;
   for (size_t i = 0; i < levels.size(); ++i) {
     const SteadyProblem problem = problem_for(levels[i]);
@@ -664,6 +669,7 @@ void grid_convergence_sweep(std::vector<Row>& rows, std::vector<std::string>& su
     options.grid.cells_along_hull = 0;
     if (width_cap > 0) options.grid.max_width_spacings = width_cap;
     if (transverse_growth > 0) options.grid.transverse_growth = transverse_growth;
+    if (source_height > 0) options.grid.source_height_spacings = source_height;
     const Run run = solve(problem, options,
                           fmt::format("grid convergence {} level {} ({} ppw, hull {}x{})", name, i + 1,
                                       levels[i].points_per_wavelength, levels[i].length_panels,
@@ -686,12 +692,12 @@ std::vector<std::string> run_grid_convergence(const Plan& plan, const fs::path& 
                            return wigley->problem;
                          },
                          SteadyOptions{}, plan.grid_convergence_width_cap,
-                         plan.grid_convergence_transverse_growth);
+                         plan.grid_convergence_transverse_growth, plan.grid_convergence_source_height);
   const S175Case s175 = load_s175();
   grid_convergence_sweep(rows, summary, "s175_fn0275", plan.s175_levels,
                          [&](const GridLevel& l) { return s175_problem(s175, l.length_panels, l.girth_panels); },
                          s175.spec.steady, plan.grid_convergence_width_cap,
-                         plan.grid_convergence_transverse_growth);
+                         plan.grid_convergence_transverse_growth, plan.grid_convergence_source_height);
   write_csv(folder / "grid_convergence.csv",
             {"Seakeep steady validation: grid convergence of the nonlinear solution (free sinkage and trim, "
              "default SteadyOptions but points_per_wavelength, and no floor on the cells along the hull "
@@ -703,6 +709,10 @@ std::vector<std::string> run_grid_convergence(const Plan& plan, const fs::path& 
                  (plan.grid_convergence_transverse_growth > 0
                       ? fmt::format("transverse growth {} (--transverse-growth), ",
                                     plan.grid_convergence_transverse_growth)
+                      : std::string()) +
+                 (plan.grid_convergence_source_height > 0
+                      ? fmt::format("sources {} spacings high (--source-height-spacings), ",
+                                    plan.grid_convergence_source_height)
                       : std::string()) +
                  quick_note(plan),
              "wigley_fn030: classic Wigley, L = 1 m, L/B = 10, B/T = 1.6, Fn 0.30; mass rho * panel volume, CG "
@@ -869,29 +879,31 @@ int main(int argc, char** argv) {
   fs::path folder;
   bool quick = false;
   std::string only;
-  real width_cap = 0, transverse_growth = 0;
+  real width_cap = 0, transverse_growth = 0, source_height = 0;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--quick") quick = true;
     else if (arg == "--part" && i + 1 < argc) only = argv[++i];
     else if (arg == "--max-cell-width-spacings" && i + 1 < argc) width_cap = std::stod(argv[++i]);
     else if (arg == "--transverse-growth" && i + 1 < argc) transverse_growth = std::stod(argv[++i]);
+    else if (arg == "--source-height-spacings" && i + 1 < argc) source_height = std::stod(argv[++i]);
     else if (folder.empty() && !arg.empty() && arg[0] != '-') folder = arg;
     else {
       std::cerr << "usage: steady_validation OUTPUT_FOLDER [--quick] [--part NAME] "
-                   "[--max-cell-width-spacings W] [--transverse-growth G]\n";
+                   "[--max-cell-width-spacings W] [--transverse-growth G] [--source-height-spacings H]\n";
       return 2;
     }
   }
   if (folder.empty()) {
     std::cerr << "usage: steady_validation OUTPUT_FOLDER [--quick] [--part NAME] "
-                   "[--max-cell-width-spacings W] [--transverse-growth G]\n";
+                   "[--max-cell-width-spacings W] [--transverse-growth G] [--source-height-spacings H]\n";
     return 2;
   }
   fs::create_directories(folder);
   Plan plan = quick ? quick_plan() : full_plan();
   plan.grid_convergence_width_cap = width_cap;
   plan.grid_convergence_transverse_growth = transverse_growth;
+  plan.grid_convergence_source_height = source_height;
   std::cout << "Seakeep steady validation into " << folder.string() << " (" << quick_note(plan) << ")\n";
 
   const std::vector<Part> parts = {{"thin_ship", run_thin_ship},
