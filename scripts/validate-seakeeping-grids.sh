@@ -9,9 +9,11 @@
 # Then the medium, fine and finer levels again with square unsteady cells out to 0.3 Lpp
 # (validation/seakeeping/cases/s175_band_*.yaml; the steady flow and its grid unchanged; 10
 # frequencies across the peaks), into validation/results/seakeeping/s175_band_convergence.csv
-# and docs/figures/seakeeping_s175_band_convergence.png.
+# and docs/figures/seakeeping_s175_band_convergence.png. Then the same three with the unsteady
+# sources 2 spacings high (s175_band_h2_*.yaml) into s175_band_h2_convergence.csv and
+# docs/figures/seakeeping_s175_band_h2_convergence.png.
 # Running time: about 15 min once built for the graded grids (coarse 5 s, medium 25 s, fine
-# 3 min, finer 11-14 min), and about 13 min for the square-band ones (finer 10 min).
+# 3 min, finer 11-14 min), and about 13 min for each square-band study (finer 10 min).
 #
 # Usage: scripts/validate-seakeeping-grids.sh
 set -euo pipefail
@@ -41,3 +43,8 @@ for level in medium fine finer; do
 done
 /usr/bin/python3 validation/seakeeping/s175_grid_convergence.py --band \
   "$runs/s175_band_medium" "$runs/s175_band_fine" "$runs/s175_band_finer"
+for level in medium fine finer; do
+  ./build/seakeep run "validation/seakeeping/cases/s175_band_h2_$level.yaml" -o "$runs/s175_band_h2_$level"
+done
+/usr/bin/python3 validation/seakeeping/s175_grid_convergence.py --band-h2 \
+  "$runs/s175_band_h2_medium" "$runs/s175_band_h2_fine" "$runs/s175_band_h2_finer"

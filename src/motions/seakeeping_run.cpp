@@ -154,8 +154,15 @@ SeakeepingRun run_seakeeping(const SteadyProblem& problem, const SteadyOptions& 
                                            to_string(v), b.steady->message));
       say(fmt::format("  {}: sinkage {:+.4f} m, trim {:+.4f} deg", b.steady->message,
                       b.steady->dynamic_sinkage_m(), b.steady->dynamic_trim_rad() * 180 / pi));
+      // The steady grid's pre-solve findings, which steady.json alone would otherwise keep.
+      for (const std::string& w : b.steady->warnings)
+        run.warnings.push_back(fmt::format("{} variant, steady flow: {}", to_string(v), w));
       domain = steady_domain(*b.steady, 0.25, options.surface_grid ? &*options.surface_grid : nullptr);
     }
+    // A grid the steady solver did not check: the classical variant's, or a grid of its own.
+    if (key == BaseFlow::uniform || options.surface_grid)
+      for (const std::string& w : domain.grid.check(kelvin_wavelength(U, g)))
+        run.warnings.push_back(fmt::format("{} variant, unsteady grid: {}", to_string(v), w));
     if (options.whole_domain) domain = whole_domain(domain);
     const UnsteadyResolution& resolution = b.resolution =
         unsteady_resolution(domain.grid.spacing_m(), domain.grid.options().source_height_spacings, U, g,

@@ -242,11 +242,11 @@ def steady_grid_verification():
     return lines
 
 
-def s175_band_convergence():
+def band_convergence(csv_name):
     """Sec. 5.7: the RAO peaks on three grids with square unsteady cells out to 0.3 Lpp,
     and their grid verification (grid_verification.py)."""
     levels = ("medium", "fine", "finer")
-    table, sizes = rao_peaks("seakeeping/s175_band_convergence.csv", levels)
+    table, sizes = rao_peaks(csv_name, levels)
     lines = ["| variant | mode | " + " | ".join(f"{l} ({sizes[l]})" for l in levels) + " | fine to finer | R | convergence | uncertainty of the finest |",
              "|---|---|---|---|---|---|---|---|---|"]
     for variant in ("full", "classical"):
@@ -264,6 +264,16 @@ def s175_band_convergence():
             lines.append(f"| {variant} | {mode} | " + " | ".join(cells) +
                          f" | {'**' + text + '**' if abs(change) >= 5 else text} | {ratio} | {kind} | {estimate} |")
     return lines
+
+
+def s175_band_convergence():
+    """The square-band study with the unsteady sources as high as the steady ones (1.5 spacings)."""
+    return band_convergence("seakeeping/s175_band_convergence.csv")
+
+
+def s175_band_h2_convergence():
+    """The same levels with the unsteady sources 2 spacings high."""
+    return band_convergence("seakeeping/s175_band_h2_convergence.csv")
 
 
 def s175_grid_verification():
@@ -293,7 +303,8 @@ TABLES = {"unit_test_figures": unit_test_figures, "thin_ship": thin_ship, "wigle
           "steady_grid_convergence": steady_grid_convergence, "s175_paper": s175_paper,
           "wigley3_means": wigley3_means, "s175_variants": s175_variants,
           "s175_grid_convergence": s175_grid_convergence, "steady_grid_verification": steady_grid_verification,
-          "s175_grid_verification": s175_grid_verification, "s175_band_convergence": s175_band_convergence}
+          "s175_grid_verification": s175_grid_verification, "s175_band_convergence": s175_band_convergence,
+          "s175_band_h2_convergence": s175_band_h2_convergence}
 BLOCK = re.compile(r"(<!-- begin generated: (\w+) -->\n)(.*?)(<!-- end generated: \2 -->)", re.S)
 
 

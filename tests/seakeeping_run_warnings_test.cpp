@@ -1,0 +1,46 @@
+// A seakeeping run passes on the free-surface grid's pre-solve findings: the steady grid's
+// (which the steady solver keeps with its solution) for the variants on the steady flow,
+// and the grid's own check for the classical variant, which has no steady solve. Once the
+// run printed neither, so a grid far too coarse for the Kelvin wave went unmentioned on
+// stderr and in summary.json.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <string>
+
+#include "motions/seakeeping_run.hpp"
+#include "support/case_problem.hpp"
+
+namespace seakeep {
+namespace {
+
+bool has_warning(const SeakeepingRun& run, const std::string& prefix, const std::string& text) {
+  return std::any_of(run.warnings.begin(), run.warnings.end(), [&](const std::string& w) {
+    return w.rfind(prefix, 0) == 0 && w.find(text) != std::string::npos;
+  });
+}
+
+TEST(SeakeepingRunWarnings, TheGridChecksReachTheRun) {
+  const testing::LoadedCase wigley = testing::load_case("examples/wigley_classic.yaml", 16, 4);
+  SteadyOptions steady;
+  steady.grid.points_per_wavelength = 6;  // below the check's 10 cells per Kelvin wavelength
+  steady.grid.cells_along_hull = 10;
+  steady.grid.side_lengths = 0.6;
+  steady.grid.behind_lengths = 0.6;
+  SeakeepingOptions options;
+  options.variants = {Variant::full, Variant::classical};
+  options.headings_deg = {180};
+  options.omegas_rad_s = {3.0 * std::sqrt(wigley.model.g() / wigley.model.length_m())};
+  options.surge.enabled = false;
+  const SeakeepingRun run = run_seakeeping(wigley.problem, steady, wigley.model.mass, options);
+  for (const std::string& w : run.warnings) std::cout << "warning: " << w << "\n";
+  EXPECT_TRUE(has_warning(run, "full variant, steady flow: ", "cells per Kelvin wavelength"));
+  EXPECT_TRUE(has_warning(run, "classical variant, unsteady grid: ", "cells per Kelvin wavelength"));
+  // The full variant's unsteady problem is on the steady grid: checked once, not twice.
+  EXPECT_FALSE(has_warning(run, "full variant, unsteady grid: ", "cells per Kelvin wavelength"));
+}
+
+}  // namespace
+}  // namespace seakeep
