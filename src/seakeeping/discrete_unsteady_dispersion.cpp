@@ -5,22 +5,12 @@
 #include <utility>
 
 #include "core/nearest_root.hpp"
+#include "steady/discrete_dispersion.hpp"
 
 namespace seakeep {
 
 real unsteady_lattice_symbol(real k, real tau, real dx, real h) {
-  // Images up to |n|, |l| = 8: the last ones are below exp(-16 pi h / dx) of the first,
-  // 1e-32 at h = 1.5 dx.
-  const int images = 8;
-  const real step = 2 * pi / dx;
-  real sum = 0;
-  for (int n = -images; n <= images; ++n)
-    for (int l = -images; l <= images; ++l) {
-      const real qx = k + step * n, qy = step * l, q = std::hypot(qx, qy);
-      if (q == 0) continue;  // k = 0 only: the mean of the sheet, not a wave
-      sum += (q - (tau - qx) * (tau - qx)) * std::exp(-q * h) / (2 * q);
-    }
-  return sum / (dx * dx);
+  return neumann_kelvin_lattice_symbol(k, 0, tau, dx, h);
 }
 
 UnsteadyWavenumbers discrete_unsteady_wavenumbers(real tau, real cells_per_kelvin_wavelength,

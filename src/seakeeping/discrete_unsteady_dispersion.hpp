@@ -22,6 +22,7 @@ namespace seakeep {
 ///   q = (k + 2 pi n / dx, 2 pi l / dx),
 /// which converges like exp(-2 pi h / dx) per term (the real-space row sums of G diverge).
 /// A stagger of the sources multiplies D by a phase, so it does not enter.
+/// (steady/discrete_dispersion.hpp's neumann_kelvin_lattice_symbol along x.)
 real unsteady_lattice_symbol(real k, real tau, real dx, real h);
 
 struct UnsteadyWavenumbers {

@@ -67,8 +67,9 @@ real discrete_kelvin_wavenumber_3d(real points_per_wavelength, real height_over_
   return kelvin_root(kernel, dx);
 }
 
-real kelvin_lattice_symbol(real kx, real ky, real dx, real h) {
-  // Images up to |n|, |l| = 8: the last ones are below exp(-16 pi h / dx) of the first.
+real neumann_kelvin_lattice_symbol(real kx, real ky, real tau, real dx, real h) {
+  // Images up to |n|, |l| = 8: the last ones are below exp(-16 pi h / dx) of the first,
+  // 1e-32 at h = 1.5 dx.
   const int images = 8;
   const real step = 2 * pi / dx;
   real sum = 0;
@@ -76,7 +77,7 @@ real kelvin_lattice_symbol(real kx, real ky, real dx, real h) {
     for (int l = -images; l <= images; ++l) {
       const real qx = kx + step * n, qy = ky + step * l, q = std::hypot(qx, qy);
       if (q == 0) continue;  // the mean of the sheet, not a wave
-      sum += (1 - qx * qx / q) * std::exp(-q * h) / 2;
+      sum += (q - (tau - qx) * (tau - qx)) * std::exp(-q * h) / (2 * q);
     }
   return sum / (dx * dx);
 }
@@ -85,7 +86,7 @@ real discrete_kelvin_wavenumber_oblique(real points_per_wavelength, real height_
   const real dx = 2 * pi / points_per_wavelength, h = height_over_spacing * dx;
   const real c = std::cos(theta_rad), s = std::sin(theta_rad);
   const real exact = 1 / (c * c);
-  const real root = nearest_root([&](real k) { return kelvin_lattice_symbol(k * c, k * s, dx, h); }, 0.7 * exact,
+  const real root = nearest_root([&](real k) { return neumann_kelvin_lattice_symbol(k * c, k * s, 0, dx, h); }, 0.7 * exact,
                                  1.3 * exact, exact, 400);
   return root / exact;
 }

@@ -18,17 +18,20 @@ namespace seakeep {
 real discrete_kelvin_wavenumber_2d(real points_per_wavelength, real height_over_spacing);
 real discrete_kelvin_wavenumber_3d(real points_per_wavelength, real height_over_spacing);
 
-/// Lattice symbol of the discretised Kelvin condition for a plane wave exp(i (kx x + ky y))
-/// on a square grid of spacing dx, sources a height h above the collocation points, in units
-/// U = g = 1, by Poisson's formula (the exact transform of the kernel, summed over the
-/// images of the wavevector):
-///   D = 1/dx^2 sum_{n,l} (1 - q_x^2 / |q|) exp(-|q| h) / 2,  q = (kx + 2 pi n/dx, ky + 2 pi l/dx).
-/// Along x (ky = 0) its root is discrete_kelvin_wavenumber_3d's.
-real kelvin_lattice_symbol(real kx, real ky, real dx, real h);
+/// Lattice symbol of the discretised Neumann-Kelvin condition
+///   -omega_e^2 phi - 2 i omega_e U phi_x + U^2 phi_xx + g phi_z = 0
+/// (tau = omega_e U / g; tau = 0 the Kelvin condition) for a plane wave
+/// exp(i (kx x + ky y)) on a square grid of spacing dx, sources a height h above the
+/// collocation points, in units U = g = 1, by Poisson's formula (the exact transform of the
+/// kernel, summed over the images of the wavevector):
+///   D = 1/dx^2 sum_{n,l} (|q| - (tau - q_x)^2) exp(-|q| h) / (2 |q|),
+///   q = (kx + 2 pi n/dx, ky + 2 pi l/dx).
+/// At tau = 0 along x (ky = 0) its root is discrete_kelvin_wavenumber_3d's.
+real neumann_kelvin_lattice_symbol(real kx, real ky, real tau, real dx, real h);
 
 /// The Kelvin wave whose crests make the angle theta with the y axis (wavevector at theta
 /// to x: theta = 0 the transverse wave, theta > 35.26 deg the divergent waves) has
-/// k = k0 / cos^2 theta. Returns k* / k for the root of kelvin_lattice_symbol along that
+/// k = k0 / cos^2 theta. Returns k* / k for the root of the symbol (tau = 0) along that
 /// direction nearest k, within 30 %, on a square grid with `points_per_wavelength` cells
 /// per Kelvin wavelength 2 pi / k0; NaN if there is none.
 real discrete_kelvin_wavenumber_oblique(real points_per_wavelength, real height_over_spacing, real theta_rad);
