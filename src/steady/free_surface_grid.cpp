@@ -177,7 +177,8 @@ std::vector<std::string> FreeSurfaceGrid::check(real kelvin_wavelength_m) const 
         "free surface: the divergent Kelvin waves this grid resolves ({} or more cells per wavelength, "
         "up to {:.0f} deg off the x axis) are carried up to {:.1f} % off their wavenumber (at {:.0f} deg) with "
         "sources {:.2f} spacings high; 2 spacings keep them within 1 % "
-        "(steady.free_surface.source_height_spacings; docs/free-surface.md)",
+        "(steady.free_surface.source_height_spacings: 2, with max_cell_width_spacings: 2 for the outer "
+        "cells; docs/free-surface.md)",
         resolved_cells_per_wave, oblique.largest_theta_rad * 180 / pi, 100 * oblique.worst_relative_error,
         oblique.at_theta_rad * 180 / pi, options_.source_height_spacings));
   return findings;
