@@ -17,8 +17,9 @@
 //
 // What this checks: that the discrete classical problem obeys the reciprocity of the
 // continuous one, and how much of the Timman-Newman relation the waterline term L breaks.
-// The residual I - J + L is measured against |I| + |J|. For comparison the test also prints
-// the Timman-Newman miss of the forces as the code integrates them (the pressure
+// The residual I - J + L is measured against |I| + |J|. The potentials are the run's own
+// (WaveLoadSolver, WaveLoads::hull_potential). For comparison the test also prints the
+// Timman-Newman miss of the forces as the run integrates them (the pressure
 // -rho (i omega - U d/dx) phi over the hull, method.md sec. 4.6), F_35 = -F_53 by the mirror.
 #include <gtest/gtest.h>
 
@@ -30,11 +31,11 @@
 #include <map>
 #include <stdexcept>
 
-#include "bem/dense_lu.hpp"
 #include "bem/double_body.hpp"
+#include "kernels/source_sets.hpp"
 #include "seakeeping/rigid_body_modes.hpp"
 #include "seakeeping/unsteady_domain.hpp"
-#include "seakeeping/unsteady_operator.hpp"
+#include "seakeeping/wave_loads.hpp"
 #include "support/case_problem.hpp"
 
 namespace seakeep {
@@ -109,28 +110,42 @@ std::vector<WaterlinePanel> waterline_panels(const PanelMesh& hull) {
   return result;
 }
 
-/// phi and phi_x of every unit radiation potential on the hull, at encounter frequency
-/// omega_e, classical base flow; columns heave, pitch.
+/// The classical problem solved as the run solves it (WaveLoadSolver), in head seas at
+/// encounter frequency omega_e: its loads, and phi and phi_x of the heave and pitch
+/// potentials on the y >= 0 half (columns heave, pitch) at the collocation points.
 struct RadiationOnHull {
+  WaveLoads loads;
   ComplexMatrix potential, potential_x;
 };
 
-RadiationOnHull solve_heave_and_pitch(const UnsteadyDomain& d, const UnsteadyOperator& op, real omega_e) {
+RadiationOnHull solve_heave_and_pitch(const WaveLoadSolver& solver, real omega_e) {
+  const UnsteadyDomain& d = solver.domain();
+  const real U = d.speed_m_s;
   const complex i(0, 1);
-  const ComplexDenseLu lu(op.system(omega_e));
-  ComplexMatrix rhs = ComplexMatrix::Zero(op.size(), 2);
-  for (Index k = 0; k < op.hull_count; ++k) {
-    const Vec3& x = op.hull_points[size_t(k)];
-    const Vec3& n = op.hull_normals[size_t(k)];
-    const Vec6 normal = generalised_normal(x, n);
-    const Vec6 m = m_terms(x, n, d.hull_flow[size_t(k)].velocity, d.hull_flow[size_t(k)].hessian);
-    rhs(k, 0) = i * omega_e * normal[heave] + m[heave];
-    rhs(k, 1) = i * omega_e * normal[pitch] + m[pitch];
+  // Head seas: omega_e = omega + omega^2 U / g.
+  const real omega = d.g * (std::sqrt(1 + 4 * U * omega_e / d.g) - 1) / (2 * U);
+  RadiationOnHull r{solver.solve(IncidentWave{omega, pi, d.g}, true), {}, {}};
+  const Index nh = d.hull.panel_count();
+  r.potential.resize(nh, 2);
+  r.potential_x.resize(nh, 2);
+  for (const int mode : {heave, pitch}) {
+    const Index c = mode == heave ? 0 : 1;
+    r.potential.col(c) = r.loads.hull_potential.col(mode).head(nh);
+    // In the uniform stream p = -rho (i omega_e phi - U phi_x).
+    r.potential_x.col(c) =
+        (r.loads.hull_pressure.col(mode).head(nh) / d.rho + i * r.loads.omega_e * r.potential.col(c)) / U;
   }
-  const ComplexMatrix strengths = lu.solve(rhs);
-  // V . grad phi = -U phi_x in the uniform stream.
-  return {op.hull_potential_t.transpose().cast<complex>() * strengths,
-          -op.hull_convective_t.transpose().cast<complex>() * strengths / d.speed_m_s};
+  return r;
+}
+
+/// The hull's collocation points and normals, where the solver sets the hull condition.
+struct HullPoints {
+  std::vector<Vec3> points, normals;
+};
+
+HullPoints hull_points(const UnsteadyDomain& d) {
+  const PanelSources panels(d.hull, ImageSystem::symmetric_in_y());
+  return {panels.collocation_points(), panels.collocation_normals()};
 }
 
 struct Reciprocity {
@@ -141,34 +156,23 @@ struct Reciprocity {
   real tuck_form_miss() const { return std::abs(i_term - j_term) / (std::abs(i_term) + std::abs(j_term)); }
 };
 
-/// |F_35 + F_53| / (|F_35| + |F_53|) of the pressure-integrated radiation forces
-/// F_jk = rho int (i omega phi_k - U phi_k,x) n_j dS (n into the fluid).
-real pressure_form_miss(const UnsteadyDomain& d, const UnsteadyOperator& op, const RadiationOnHull& r, real omega_e) {
-  const complex i(0, 1);
-  complex f35 = 0, f53 = 0;
-  for (Index p = 0; p < op.hull_count; ++p) {
-    const Vec6 normal = generalised_normal(op.hull_points[size_t(p)], op.hull_normals[size_t(p)]);
-    const real area = d.hull.areas()[size_t(p)];
-    auto pressure_over_rho = [&](Index column) {
-      return i * omega_e * r.potential(p, column) - d.speed_m_s * r.potential_x(p, column);
-    };
-    f53 += pressure_over_rho(0) * normal[pitch] * area;
-    f35 += pressure_over_rho(1) * normal[heave] * area;
-  }
+/// |F_35 + F_53| / (|F_35| + |F_53|) of the radiation forces as the run integrates them.
+real pressure_form_miss(const WaveLoads& loads) {
+  const complex f35 = loads.radiation_force(heave, pitch), f53 = loads.radiation_force(pitch, heave);
   return std::abs(f35 + f53) / (std::abs(f35) + std::abs(f53));
 }
 
 /// The three terms for phi = phi_k(U), psi = phi_j(-U), on the y >= 0 half.
-Reciprocity reciprocity(const UnsteadyDomain& d, const UnsteadyOperator& op, const RadiationOnHull& r,
+Reciprocity reciprocity(const UnsteadyDomain& d, const HullPoints& hull, const RadiationOnHull& r,
                         const std::vector<Index>& mirror, const std::vector<WaterlinePanel>& waterline,
                         real omega_e, int j, int k) {
   const complex i(0, 1);
   const real U = d.speed_m_s, s = mirror_sign(j);
   const Index cj = j == heave ? 0 : 1, ck = k == heave ? 0 : 1;
   Reciprocity out{0, 0, 0};
-  for (Index p = 0; p < op.hull_count; ++p) {
-    const Vec3& x = op.hull_points[size_t(p)];
-    const Vec3& n = op.hull_normals[size_t(p)];
+  for (Index p = 0; p < d.hull.panel_count(); ++p) {
+    const Vec3& x = hull.points[size_t(p)];
+    const Vec3& n = hull.normals[size_t(p)];
     const Vec6 normal = generalised_normal(x, n);
     const Vec6 m = m_terms(x, n, d.hull_flow[size_t(p)].velocity, d.hull_flow[size_t(p)].hessian);
     const real area = d.hull.areas()[size_t(p)];
@@ -178,10 +182,10 @@ Reciprocity reciprocity(const UnsteadyDomain& d, const UnsteadyOperator& op, con
   }
   for (const WaterlinePanel& w : waterline) {
     // Values on z = 0: linear through the centroids of the top panel and the one below.
-    const real z1 = op.hull_points[size_t(w.panel)].z();
+    const real z1 = hull.points[size_t(w.panel)].z();
     auto at_waterline = [&](const ComplexMatrix& field, Index panel, Index below, Index column) {
       if (below < 0) return complex(field(panel, column));
-      const real z2 = op.hull_points[size_t(below)].z();
+      const real z2 = hull.points[size_t(below)].z();
       return field(panel, column) + (field(panel, column) - field(below, column)) * (0 - z1) / (z1 - z2);
     };
     const Index pm = mirror[size_t(w.panel)];
@@ -212,25 +216,27 @@ TEST(NeumannKelvinReciprocity, WaterlineTermClosesTheIdentityOnWigleyIII) {
         testing::load_case("examples/wigley3_journee.yaml", level.length_panels, level.girth_panels);
     SteadyOptions steady;
     steady.grid.points_per_wavelength = level.points_per_wavelength;
-    const UnsteadyDomain d = classical_domain(c.problem, steady);
-    const UnsteadyOperator op = assemble_unsteady_operator(d, ImageSystem::symmetric_in_y());
+    const WaveLoadSolver solver(classical_domain(c.problem, steady), false, Vec3::Zero());
+    const UnsteadyDomain& d = solver.domain();
+    const HullPoints hull = hull_points(d);
     const ForeAftMirror mirror = fore_aft_mirror(d.hull);
     const std::vector<WaterlinePanel> waterline = waterline_panels(d.hull);
     std::cout << fmt::format("hull {} x {}, {} cells per Kelvin wavelength ({} + {} unknowns on the half, "
                              "{} waterline panels; mirror centroids at most {:.1e} L apart)\n",
-                             level.length_panels, level.girth_panels, level.points_per_wavelength, op.hull_count,
-                             op.surface_count, waterline.size(), mirror.largest_distance_m / c.problem.length_m);
+                             level.length_panels, level.girth_panels, level.points_per_wavelength,
+                             d.hull.panel_count(), d.source_points.size(), waterline.size(), mirror.largest_distance_m / c.problem.length_m);
     for (const real w_nd : omegas_nd) {
       const real omega_e = w_nd * std::sqrt(c.problem.g / c.problem.length_m);
-      const RadiationOnHull r = solve_heave_and_pitch(d, op, omega_e);
+      const RadiationOnHull r = solve_heave_and_pitch(solver, omega_e);
+      ASSERT_NEAR(r.loads.omega_e, omega_e, 1e-9 * omega_e);
       // (j, k) = (pitch, heave): the one pair the mirror does not make trivial.
-      const Reciprocity t = reciprocity(d, op, r, mirror.panel, waterline, omega_e, pitch, heave);
+      const Reciprocity t = reciprocity(d, hull, r, mirror.panel, waterline, omega_e, pitch, heave);
       std::cout << fmt::format(
           "  omega_e sqrt(L/g) {:.1f} (tau {:.2f}): |I| {:.4f}, |J| {:.4f}, |L| {:.4f}; "
           "Timman-Newman miss: pressure forces {:.3f}, Tuck's form |I - J| {:.3f}; "
           "with the waterline term |I - J + L| {:.4f} (of |I| + |J|)\n",
           w_nd, omega_e * d.speed_m_s / d.g, std::abs(t.i_term), std::abs(t.j_term), std::abs(t.l_term),
-          pressure_form_miss(d, op, r, omega_e), t.tuck_form_miss(), t.residual());
+          pressure_form_miss(r.loads), t.tuck_form_miss(), t.residual());
       if (&level == &levels.back()) {
         EXPECT_GT(t.tuck_form_miss(), 0.1) << "the waterline term no longer matters: check the test";
         EXPECT_LT(t.residual(), 0.03) << "the classical problem no longer obeys the Neumann-Kelvin reciprocity";

@@ -90,17 +90,24 @@ WaveLoads WaveLoadSolver::solve(const IncidentWave& wave, bool keep_hull_pressur
   // The incident wave's own pressure and orbital velocity over the whole hull.
   auto t = Clock::now();
   const Index panels_whole = d.half_domain ? 2 * nh : nh;
-  if (keep_hull_pressure) out.hull_pressure = ComplexMatrix::Zero(panels_whole, incident_pressure_column + 1);
+  if (keep_hull_pressure) {
+    out.hull_pressure = ComplexMatrix::Zero(panels_whole, incident_pressure_column + 1);
+    out.hull_potential = ComplexMatrix::Zero(panels_whole, incident_pressure_column + 1);
+  }
   for (Index k = 0; k < nh; ++k) {
     const Vec3& x = symmetric_.hull_points[size_t(k)];
     const Vec3& n = symmetric_.hull_normals[size_t(k)];
     const Vec3& v = d.hull_flow[size_t(k)].velocity;
     auto add = [&](const Vec3& xp, const Vec3& np, const Vec3& vp, Index row) {
       const Eigen::Vector3cd gradient = wave.gradient(xp);
-      const complex p = -rho * (i * omega_e * wave.potential(xp) + vp.cast<complex>().dot(gradient));
+      const complex phi = wave.potential(xp);
+      const complex p = -rho * (i * omega_e * phi + vp.cast<complex>().dot(gradient));
       out.incident_force += (-p * area[size_t(k)]) * generalised_normal(xp, np).cast<complex>();
       out.orbital_velocity += gradient.x() * area[size_t(k)];
-      if (keep_hull_pressure) out.hull_pressure(row, incident_pressure_column) = p;
+      if (keep_hull_pressure) {
+        out.hull_pressure(row, incident_pressure_column) = p;
+        out.hull_potential(row, incident_pressure_column) = phi;
+      }
     };
     add(x, n, v, k);
     if (d.half_domain) add(mirrored_in_y(x), mirrored_in_y(n), mirrored_in_y(v), nh + k);
@@ -166,7 +173,11 @@ WaveLoads WaveLoadSolver::solve(const IncidentWave& wave, bool keep_hull_pressur
         const Index target = col < columns - 1 ? Index(c.modes[size_t(col)]) : diffraction_pressure_column;
         for (Index k = 0; k < nh; ++k) {
           out.hull_pressure(k, target) += pressure(k, col);
-          if (c.parity != 0) out.hull_pressure(nh + k, target) += real(c.parity) * pressure(k, col);
+          out.hull_potential(k, target) += potential(k, col);
+          if (c.parity != 0) {
+            out.hull_pressure(nh + k, target) += real(c.parity) * pressure(k, col);
+            out.hull_potential(nh + k, target) += real(c.parity) * potential(k, col);
+          }
         }
       }
     }

@@ -43,6 +43,9 @@ struct WaveLoads {
   /// unit motion of the origin: Pa/m, Pa/rad; zero for the modes not excited), the
   /// diffraction and the incident wave (per metre of wave amplitude, Pa/m).
   ComplexMatrix hull_pressure;
+  /// The potential phi itself at the same points and in the same columns, asked for with
+  /// the pressure (the incident column is the incident wave's potential).
+  ComplexMatrix hull_potential;
   WaveLoadTimings timings;
 };
 

@@ -294,6 +294,30 @@ struct GridLevel {
   int length_panels, girth_panels;
 };
 
+/// Changes to the free-surface cells of the grid-convergence levels (command-line options;
+/// 0 keeps the default).
+struct GridOverrides {
+  real width_cap = 0;          ///< FreeSurfaceGridOptions::max_width_spacings (no cap by default)
+  real transverse_growth = 0;  ///< FreeSurfaceGridOptions::transverse_growth; 1 = square cells
+  real source_height = 0;      ///< FreeSurfaceGridOptions::source_height_spacings
+
+  void apply(FreeSurfaceGridOptions& grid) const {
+    if (width_cap > 0) grid.max_width_spacings = width_cap;
+    if (transverse_growth > 0) grid.transverse_growth = transverse_growth;
+    if (source_height > 0) grid.source_height_spacings = source_height;
+  }
+  /// For the result file's header.
+  std::string describe() const {
+    return (width_cap > 0 ? fmt::format("free-surface cell widths capped at {} spacings (--max-cell-width-spacings), ",
+                                        width_cap)
+                          : std::string("no cap on the free-surface cell widths, ")) +
+           (transverse_growth > 0 ? fmt::format("transverse growth {} (--transverse-growth), ", transverse_growth)
+                                  : std::string()) +
+           (source_height > 0 ? fmt::format("sources {} spacings high (--source-height-spacings), ", source_height)
+                              : std::string());
+  }
+};
+
 struct Plan {
   bool quick = false;
   std::vector<ThinShipSweep> thin_ship;
@@ -302,15 +326,7 @@ struct Plan {
   real profile_points_per_wavelength = 25;
   std::vector<GridLevel> wigley_levels, s175_levels;
   GridLevel s175_paper{0, 35, 18};  ///< points per wavelength chosen to match the paper's cells
-  /// Grid-convergence levels only: cap on the free-surface cell width in spacings
-  /// (FreeSurfaceGridOptions::max_width_spacings; 0 = the default, no cap).
-  real grid_convergence_width_cap = 0;
-  /// Grid-convergence levels only: transverse growth of the free-surface cells (0 = the
-  /// default; 1 = square cells across the whole width).
-  real grid_convergence_transverse_growth = 0;
-  /// Grid-convergence levels only: height of the free-surface sources in spacings (0 = the
-  /// default, FreeSurfaceGridOptions::source_height_spacings).
-  real grid_convergence_source_height = 0;
+  GridOverrides grid_convergence_grid;  ///< the grid-convergence levels only
 };
 
 Plan full_plan() {
@@ -656,8 +672,7 @@ void add_level_row(std::vector<Row>& rows, std::vector<std::string>& summary, co
 void grid_convergence_sweep(std::vector<Row>& rows, std::vector<std::string>& summary,
                             const std::string& name, const std::vector<GridLevel>& levels,
                             const std::function<SteadyProblem(const GridLevel&)>& problem_for,
-                            const SteadyOptions& base, real width_cap, real transverse_growth,
-                            real source_height) {
+                            const SteadyOptions& base, const GridOverrides& overrides) {
   std::optional<LevelResult> previous;
   for (size_t i = 0; i < levels.size(); ++i) {
     const SteadyProblem problem = problem_for(levels[i]);
@@ -667,9 +682,7 @@ void grid_convergence_sweep(std::vector<Row>& rows, std::vector<std::string>& su
     // The levels are set by points per wavelength alone: the default floor of 30 cells along
     // the hull would give the two coarse levels the same free surface.
     options.grid.cells_along_hull = 0;
-    if (width_cap > 0) options.grid.max_width_spacings = width_cap;
-    if (transverse_growth > 0) options.grid.transverse_growth = transverse_growth;
-    if (source_height > 0) options.grid.source_height_spacings = source_height;
+    overrides.apply(options.grid);
     const Run run = solve(problem, options,
                           fmt::format("grid convergence {} level {} ({} ppw, hull {}x{})", name, i + 1,
                                       levels[i].points_per_wavelength, levels[i].length_panels,
@@ -691,30 +704,16 @@ std::vector<std::string> run_grid_convergence(const Plan& plan, const fs::path& 
                                classic_wigley(10, 1.6, 0.30, l.length_panels, l.girth_panels));
                            return wigley->problem;
                          },
-                         SteadyOptions{}, plan.grid_convergence_width_cap,
-                         plan.grid_convergence_transverse_growth, plan.grid_convergence_source_height);
+                         SteadyOptions{}, plan.grid_convergence_grid);
   const S175Case s175 = load_s175();
   grid_convergence_sweep(rows, summary, "s175_fn0275", plan.s175_levels,
                          [&](const GridLevel& l) { return s175_problem(s175, l.length_panels, l.girth_panels); },
-                         s175.spec.steady, plan.grid_convergence_width_cap,
-                         plan.grid_convergence_transverse_growth, plan.grid_convergence_source_height);
+                         s175.spec.steady, plan.grid_convergence_grid);
   write_csv(folder / "grid_convergence.csv",
             {"Seakeep steady validation: grid convergence of the nonlinear solution (free sinkage and trim, "
              "default SteadyOptions but points_per_wavelength, and no floor on the cells along the hull "
              "(cells_along_hull 0, so that points_per_wavelength alone sets each level)), " +
-                 (plan.grid_convergence_width_cap > 0
-                      ? fmt::format("free-surface cell widths capped at {} spacings (--max-cell-width-spacings), ",
-                                    plan.grid_convergence_width_cap)
-                      : std::string("no cap on the free-surface cell widths, ")) +
-                 (plan.grid_convergence_transverse_growth > 0
-                      ? fmt::format("transverse growth {} (--transverse-growth), ",
-                                    plan.grid_convergence_transverse_growth)
-                      : std::string()) +
-                 (plan.grid_convergence_source_height > 0
-                      ? fmt::format("sources {} spacings high (--source-height-spacings), ",
-                                    plan.grid_convergence_source_height)
-                      : std::string()) +
-                 quick_note(plan),
+                 plan.grid_convergence_grid.describe() + quick_note(plan),
              "wigley_fn030: classic Wigley, L = 1 m, L/B = 10, B/T = 1.6, Fn 0.30; mass rho * panel volume, CG "
              "over the centre of buoyancy; Cw reference area the exact wetted surface",
              "s175_fn0275: examples/s175.yaml (read_case_file, load_hull; its Fn, environment and CG); mass "
@@ -879,31 +878,30 @@ int main(int argc, char** argv) {
   fs::path folder;
   bool quick = false;
   std::string only;
-  real width_cap = 0, transverse_growth = 0, source_height = 0;
+  GridOverrides overrides;
+  const char* usage =
+      "usage: steady_validation OUTPUT_FOLDER [--quick] [--part NAME] "
+      "[--max-cell-width-spacings W] [--transverse-growth G] [--source-height-spacings H]\n";
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--quick") quick = true;
     else if (arg == "--part" && i + 1 < argc) only = argv[++i];
-    else if (arg == "--max-cell-width-spacings" && i + 1 < argc) width_cap = std::stod(argv[++i]);
-    else if (arg == "--transverse-growth" && i + 1 < argc) transverse_growth = std::stod(argv[++i]);
-    else if (arg == "--source-height-spacings" && i + 1 < argc) source_height = std::stod(argv[++i]);
+    else if (arg == "--max-cell-width-spacings" && i + 1 < argc) overrides.width_cap = std::stod(argv[++i]);
+    else if (arg == "--transverse-growth" && i + 1 < argc) overrides.transverse_growth = std::stod(argv[++i]);
+    else if (arg == "--source-height-spacings" && i + 1 < argc) overrides.source_height = std::stod(argv[++i]);
     else if (folder.empty() && !arg.empty() && arg[0] != '-') folder = arg;
     else {
-      std::cerr << "usage: steady_validation OUTPUT_FOLDER [--quick] [--part NAME] "
-                   "[--max-cell-width-spacings W] [--transverse-growth G] [--source-height-spacings H]\n";
+      std::cerr << usage;
       return 2;
     }
   }
   if (folder.empty()) {
-    std::cerr << "usage: steady_validation OUTPUT_FOLDER [--quick] [--part NAME] "
-                   "[--max-cell-width-spacings W] [--transverse-growth G] [--source-height-spacings H]\n";
+    std::cerr << usage;
     return 2;
   }
   fs::create_directories(folder);
   Plan plan = quick ? quick_plan() : full_plan();
-  plan.grid_convergence_width_cap = width_cap;
-  plan.grid_convergence_transverse_growth = transverse_growth;
-  plan.grid_convergence_source_height = source_height;
+  plan.grid_convergence_grid = overrides;
   std::cout << "Seakeep steady validation into " << folder.string() << " (" << quick_note(plan) << ")\n";
 
   const std::vector<Part> parts = {{"thin_ship", run_thin_ship},
