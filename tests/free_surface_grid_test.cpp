@@ -1,9 +1,12 @@
 // The free-surface grid's transverse cells: square at the hull, growing outward, no wider
-// than the cap when one is set, and square across the band next to the hull when one is.
+// than the cap when one is set, and square across the band next to the hull when one is;
+// and the pre-solve check's word on the sources' height.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "steady/free_surface_grid.hpp"
 
@@ -51,6 +54,36 @@ TEST(FreeSurfaceGrid, CellsStaySquareAcrossTheBandNextToTheHull) {
             << widest_cell(banded) / dx << " spacings\n";
   EXPECT_GE(j, 10);                        // about 0.3 L / dx of them
   EXPECT_GT(widest_cell(banded), 2 * dx);  // and growing beyond the band
+}
+
+std::vector<std::string> check_at(real cells_per_wavelength, real source_height_spacings) {
+  FreeSurfaceGridOptions options;
+  options.points_per_wavelength = cells_per_wavelength;
+  options.source_height_spacings = source_height_spacings;
+  const FreeSurfaceGrid grid(1.0, -0.5, 0.5, 0.1, options);
+  const std::vector<std::string> findings = grid.check(0.1);
+  for (const std::string& f : findings)
+    std::cout << cells_per_wavelength << " cells, " << source_height_spacings << " spacings: " << f << "\n";
+  return findings;
+}
+
+bool mentions(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+TEST(FreeSurfaceGrid, PreSolveCheckNamesTheSourceHeightOnFineGrids) {
+  // The default (15 cells, 1.5 spacings) passes; at 25 cells the divergent waves are more than
+  // 1 % off (docs/free-surface.md) while the transverse one is not, and 2 spacings cure both.
+  EXPECT_TRUE(check_at(15, 1.5).empty());
+  const std::vector<std::string> fine = check_at(25, 1.5);
+  ASSERT_EQ(fine.size(), 1u);
+  EXPECT_TRUE(mentions(fine[0], "divergent waves"));
+  EXPECT_FALSE(mentions(fine[0], "discrete Kelvin wavenumber"));
+  EXPECT_TRUE(mentions(fine[0], "2 spacings keep them within"));
+  EXPECT_TRUE(check_at(25, 2).empty());
+  // Far finer the transverse wave is off too: one finding names both.
+  const std::vector<std::string> finest = check_at(180, 1.5);
+  ASSERT_EQ(finest.size(), 1u);
+  EXPECT_TRUE(mentions(finest[0], "discrete Kelvin wavenumber"));
+  EXPECT_TRUE(mentions(finest[0], "divergent waves"));
 }
 
 }  // namespace

@@ -2,7 +2,7 @@
 // (which the steady solver keeps with its solution) for the variants on the steady flow,
 // and the grid's own check for the classical variant, which has no steady solve. Once the
 // run printed neither, so a grid far too coarse for the Kelvin wave went unmentioned on
-// stderr and in summary.json.
+// stderr and in summary.json. A finding that two grids share word for word is listed once.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -36,8 +36,13 @@ TEST(SeakeepingRunWarnings, TheGridChecksReachTheRun) {
   options.surge.enabled = false;
   const SeakeepingRun run = run_seakeeping(wigley.problem, steady, wigley.model.mass, options);
   for (const std::string& w : run.warnings) std::cout << "warning: " << w << "\n";
-  EXPECT_TRUE(has_warning(run, "full variant, steady flow: ", "cells per Kelvin wavelength"));
-  EXPECT_TRUE(has_warning(run, "classical variant, unsteady grid: ", "cells per Kelvin wavelength"));
+  // The classical variant's grid is the steady one on the calm waterline: the same finding,
+  // listed once for both.
+  EXPECT_TRUE(has_warning(run, "full variant, steady flow, and classical variant, unsteady grid: ",
+                          "cells per Kelvin wavelength"));
+  EXPECT_EQ(std::count_if(run.warnings.begin(), run.warnings.end(),
+                          [](const std::string& w) { return w.find("cells per Kelvin wavelength") != std::string::npos; }),
+            1);
   // The full variant's unsteady problem is on the steady grid: checked once, not twice.
   EXPECT_FALSE(has_warning(run, "full variant, unsteady grid: ", "cells per Kelvin wavelength"));
 }

@@ -113,6 +113,18 @@ SeakeepingRun run_seakeeping(const SteadyProblem& problem, const SteadyOptions& 
   auto say = [&](const std::string& line) {
     if (progress) progress(line);
   };
+  // One entry per distinct finding: the classical variant's grid is the steady grid with the
+  // calm waterline as its inner edge, so its check often repeats a steady flow's word for
+  // word; such a finding is listed once, with every variant and grid it concerns.
+  std::vector<std::pair<std::string, std::string>> grid_findings;  // (who, text)
+  auto warn = [&](const std::string& who, const std::string& text) {
+    for (auto& [already, same] : grid_findings)
+      if (same == text) {
+        already += ", and " + who;
+        return;
+      }
+    grid_findings.emplace_back(who, text);
+  };
   const real U = problem.speed_m_s, g = problem.g;
   bool oblique = false;
   for (const real mu : options.headings_deg) oblique = oblique || std::abs(std::sin(mu * pi / 180)) > 1e-9;
@@ -156,13 +168,13 @@ SeakeepingRun run_seakeeping(const SteadyProblem& problem, const SteadyOptions& 
                       b.steady->dynamic_sinkage_m(), b.steady->dynamic_trim_rad() * 180 / pi));
       // The steady grid's pre-solve findings, which steady.json alone would otherwise keep.
       for (const std::string& w : b.steady->warnings)
-        run.warnings.push_back(fmt::format("{} variant, steady flow: {}", to_string(v), w));
+        warn(fmt::format("{} variant, steady flow", to_string(v)), w);
       domain = steady_domain(*b.steady, 0.25, options.surface_grid ? &*options.surface_grid : nullptr);
     }
     // A grid the steady solver did not check: the classical variant's, or a grid of its own.
     if (key == BaseFlow::uniform || options.surface_grid)
       for (const std::string& w : domain.grid.check(kelvin_wavelength(U, g)))
-        run.warnings.push_back(fmt::format("{} variant, unsteady grid: {}", to_string(v), w));
+        warn(fmt::format("{} variant, unsteady grid", to_string(v)), w);
     if (options.whole_domain) domain = whole_domain(domain);
     const UnsteadyResolution& resolution = b.resolution =
         unsteady_resolution(domain.grid.spacing_m(), domain.grid.options().source_height_spacings, U, g,
@@ -173,7 +185,7 @@ SeakeepingRun run_seakeeping(const SteadyProblem& problem, const SteadyOptions& 
                       to_string(v), resolution.radiated_wavelength_m, resolution.radiated_tau,
                       resolution.radiated_cells, resolution.radiated_discrete_wavenumber_ratio));
     for (const std::string& w : check_unsteady_grid(resolution, domain.grid.spacing_m()))
-      run.warnings.push_back(fmt::format("{} variant: {}", to_string(v), w));
+      warn(fmt::format("{} variant", to_string(v)), w);
     t = Clock::now();
     const Vec3 propeller = domain.attitude.to_earth(options.propeller_m);
     b.solver.emplace(std::move(domain), oblique || options.whole_domain, propeller);
@@ -265,6 +277,7 @@ SeakeepingRun run_seakeeping(const SteadyProblem& problem, const SteadyOptions& 
     run.setups.push_back(std::move(setup));
   }
   run.frequencies_s = solving_s;
+  for (const auto& [who, text] : grid_findings) run.warnings.push_back(who + ": " + text);
   return run;
 }
 

@@ -1,10 +1,13 @@
 #include "steady/free_surface_grid.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "steady/discrete_dispersion.hpp"
 
@@ -161,26 +164,42 @@ std::vector<std::string> FreeSurfaceGrid::check(real kelvin_wavelength_m) const 
         "free surface: {:.1f} cells per Kelvin wavelength (2 pi U^2/g = {:.3g} m) along x; "
         "at least 10 are needed, 12-20 recommended (steady.free_surface.points_per_wavelength)",
         ppw, kelvin_wavelength_m));
-  const real k = discrete_kelvin_wavenumber_3d(ppw, options_.source_height_spacings);
-  if (!(std::abs(k - 1) <= 0.01))
-    findings.push_back(fmt::format(
-        "free surface: the discrete Kelvin wavenumber at {:.1f} cells per wavelength and sources "
-        "{:.2f} spacings high is {} of g/U^2 (more than 1 % off; docs/free-surface.md)",
-        ppw, options_.source_height_spacings,
-        std::isnan(k) ? std::string("none") : fmt::format("{:.4f}", k)));
-  // The divergent waves the square cells resolve (8 or more cells per wavelength) are held
-  // to the same 1 %: at 1.5 spacings they miss it from about 20 cells per wavelength on.
-  const ObliqueDispersionError oblique =
-      worst_resolved_kelvin_wave(ppw, options_.source_height_spacings, resolved_cells_per_wave);
-  if (!(oblique.worst_relative_error <= 0.01))
-    findings.push_back(fmt::format(
-        "free surface: the divergent Kelvin waves this grid resolves ({} or more cells per wavelength, "
-        "up to {:.0f} deg off the x axis) are carried up to {:.1f} % off their wavenumber (at {:.0f} deg) with "
-        "sources {:.2f} spacings high; 2 spacings keep them within 1 % "
-        "(steady.free_surface.source_height_spacings: 2, with max_cell_width_spacings: 2 for the outer "
-        "cells; docs/free-surface.md)",
-        resolved_cells_per_wave, oblique.largest_theta_rad * 180 / pi, 100 * oblique.worst_relative_error,
-        oblique.at_theta_rad * 180 / pi, options_.source_height_spacings));
+  // The transverse wave and the divergent waves the square cells resolve (8 or more cells
+  // per wavelength) are held to the same 1 %; at 1.5 spacings the divergent ones miss it from
+  // about 20 cells per wavelength on, before the transverse one does. One finding for both,
+  // with the height that would do better.
+  const real h = options_.source_height_spacings;
+  const real k = discrete_kelvin_wavenumber_3d(ppw, h);
+  const ObliqueDispersionError oblique = worst_resolved_kelvin_wave(ppw, h, resolved_cells_per_wave);
+  const bool transverse_off = !(std::abs(k - 1) <= 0.01);
+  const bool divergent_off = !(oblique.worst_relative_error <= 0.01);
+  if (transverse_off || divergent_off) {
+    std::vector<std::string> parts;
+    if (transverse_off)
+      parts.push_back(fmt::format("the discrete Kelvin wavenumber is {} of g/U^2",
+                                  std::isnan(k) ? std::string("none") : fmt::format("{:.4f}", k)));
+    if (divergent_off)
+      parts.push_back(fmt::format("the divergent waves it resolves ({} or more cells per wavelength, up to "
+                                  "{:.0f} deg off the x axis) are carried up to {:.1f} % off their wavenumber "
+                                  "(at {:.0f} deg)",
+                                  resolved_cells_per_wave, oblique.largest_theta_rad * 180 / pi,
+                                  100 * oblique.worst_relative_error, oblique.at_theta_rad * 180 / pi));
+    std::string text = fmt::format("free surface: at {:.1f} cells per wavelength and sources {:.2f} spacings "
+                                   "high, {} (more than 1 % off; docs/free-surface.md)",
+                                   ppw, h, fmt::join(parts, ", and "));
+    constexpr real better_height = 2;
+    if (h != better_height) {
+      const real k2 = discrete_kelvin_wavenumber_3d(ppw, better_height);
+      const real e2 = std::max(std::abs(k2 - 1),
+                               worst_resolved_kelvin_wave(ppw, better_height, resolved_cells_per_wave).worst_relative_error);
+      const real e = std::max(std::isnan(k) ? 1.0 : std::abs(k - 1), oblique.worst_relative_error);
+      if (e2 < e)
+        text += fmt::format("; {:g} spacings keep them within {:.2f} % (steady.free_surface.source_height_spacings: "
+                            "{:g}, with max_cell_width_spacings: 2 for the outer cells)",
+                            better_height, 100 * e2, better_height);
+    }
+    findings.push_back(std::move(text));
+  }
   return findings;
 }
 
