@@ -118,6 +118,31 @@ def steady_grid_convergence():
     return lines
 
 
+def wigley_trim_split():
+    """Sec. 4.7: the Wigley's trim, sinkage and Cw with the hull panels along, the hull panels
+    around and the free-surface cells refined one at a time."""
+    lines = ["| refined | cells per λ / hull panels | trim (rad) | change | sinkage/L | change | Cw | change |",
+             "|---|---|---|---|---|---|---|---|"]
+    names = {"hull_length": "panels along the hull", "hull_girth": "panels around the hull",
+             "free_surface": "free-surface cells"}
+    previous_case = None
+    for r in rows("steady/wigley_trim_split.csv"):
+        label = names.get(r["case"], r["case"]) if r["case"] != previous_case else " "
+        first = r["case"] != previous_case
+        previous_case = r["case"]
+        grid = f"{round(float(r['points_per_wavelength']))} / {r['hull_panels'].replace('x', ' × ')}"
+        if r["converged"] != "true":
+            lines.append(f"| {label} | {grid} | diverged at step {r['iterations']} | | | | | |")
+            continue
+
+        def change(key):
+            return "" if first else f"{100 * float(r[f'{key}_change_vs_previous_level']):+.1f} %"
+
+        lines.append(f"| {label} | {grid} | {float(r['trim_rad']):.3e} | {change('trim')} | "
+                     f"{float(r['sinkage_over_L']):.4e} | {change('sinkage')} | {float(r['Cw']):.4e} | {change('Cw')} |")
+    return lines
+
+
 def s175_paper():
     """Sec. 4.8: the S-175 at the paper's resolution against the paper's computation."""
     t = {r["quantity"]: r for r in rows("steady/s175_paper.csv")}
@@ -300,7 +325,8 @@ def unit_test_figures():
 
 
 TABLES = {"unit_test_figures": unit_test_figures, "thin_ship": thin_ship, "wigley_cw": wigley_cw, "wigley_profile": wigley_profile,
-          "steady_grid_convergence": steady_grid_convergence, "s175_paper": s175_paper,
+          "steady_grid_convergence": steady_grid_convergence, "wigley_trim_split": wigley_trim_split,
+          "s175_paper": s175_paper,
           "wigley3_means": wigley3_means, "s175_variants": s175_variants,
           "s175_grid_convergence": s175_grid_convergence, "steady_grid_verification": steady_grid_verification,
           "s175_grid_verification": s175_grid_verification, "s175_band_convergence": s175_band_convergence,

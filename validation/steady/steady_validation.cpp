@@ -6,11 +6,12 @@
 //                          [--max-cell-width-spacings W] [--transverse-growth G]
 //                          [--source-height-spacings H]
 // Writes into OUTPUT_FOLDER: thin_ship.csv, wigley_cw.csv, wigley_profile_fn025.csv,
-// wigley_profile_summary.csv, grid_convergence.csv, s175_paper.csv, s175_paper_history.csv
-// and run_times.csv. --quick runs coarser grids and fewer cases, to try the program out;
+// wigley_profile_summary.csv, grid_convergence.csv, wigley_trim_split.csv, s175_paper.csv,
+// s175_paper_history.csv and run_times.csv. --quick runs coarser grids and fewer cases, to try the program out;
 // its numbers are not validation results. --part runs one part (thin_ship, wigley_cw,
-// wigley_profile_fn025, grid_convergence, s175_paper). The last three options change the
-// free-surface cells of the grid-convergence levels only (docs/validation.md sec. 4.7).
+// wigley_profile_fn025, grid_convergence, wigley_trim_split, s175_paper). The last three
+// options change the free-surface cells of the grid-convergence levels and of the trim split
+// only (docs/validation.md sec. 4.7).
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -325,6 +326,8 @@ struct Plan {
   std::vector<real> wigley_cw_points_per_wavelength;
   real profile_points_per_wavelength = 25;
   std::vector<GridLevel> wigley_levels, s175_levels;
+  /// The Wigley's trim with one thing refined at a time: (name, levels).
+  std::vector<std::pair<std::string, std::vector<GridLevel>>> wigley_trim_split;
   GridLevel s175_paper{0, 35, 18};  ///< points per wavelength chosen to match the paper's cells
   GridOverrides grid_convergence_grid;  ///< the grid-convergence levels only
 };
@@ -336,6 +339,9 @@ Plan full_plan() {
   p.profile_points_per_wavelength = 25;
   p.wigley_levels = {{12, 28, 6}, {17, 40, 8}, {24, 56, 11}, {34, 80, 16}};
   p.s175_levels = {{10, 40, 14}, {14, 60, 20}, {20, 84, 28}};
+  p.wigley_trim_split = {{"hull_length", {{24, 56, 16}, {24, 80, 16}, {24, 112, 16}, {24, 160, 16}}},
+                         {"hull_girth", {{24, 112, 11}, {24, 112, 16}, {24, 112, 22}, {24, 112, 32}}},
+                         {"free_surface", {{17, 80, 16}, {24, 80, 16}, {34, 80, 16}}}};
   return p;
 }
 
@@ -348,6 +354,7 @@ Plan quick_plan() {
   p.profile_points_per_wavelength = 15;
   p.wigley_levels = {{8, 20, 5}, {10, 28, 6}, {12, 34, 7}};
   p.s175_levels = {{8, 30, 10}, {10, 36, 12}, {12, 40, 14}};
+  p.wigley_trim_split = {{"hull_length", {{8, 20, 5}, {8, 28, 5}}}, {"free_surface", {{8, 20, 5}, {10, 20, 5}}}};
   return p;
 }
 
@@ -645,6 +652,14 @@ struct LevelResult {
 
 real relative_change(real value, real previous) { return (value - previous) / value; }
 
+/// The columns of add_level_row.
+std::vector<std::string> level_columns() {
+  return {"case", "level", "points_per_wavelength", "actual_points_per_wavelength", "hull_panels", "hull_panels_wetted",
+          "free_surface_cells", "Cw", "Cw_wave_cut", "sinkage_m", "sinkage_over_L", "trim_deg", "trim_rad",
+          "iterations", "converged", "seconds", "Cw_change_vs_previous_level", "sinkage_change_vs_previous_level",
+          "trim_change_vs_previous_level", "message"};
+}
+
 void add_level_row(std::vector<Row>& rows, std::vector<std::string>& summary, const std::string& name,
                    int level, const GridLevel& grid, const Run& run,
                    const std::optional<LevelResult>& previous) {
@@ -726,10 +741,33 @@ std::vector<std::string> run_grid_convergence(const Plan& plan, const fs::path& 
              "+ bow down; seconds = wall time of the solve",
              "*_change_vs_previous_level: (this level - previous level) / this level; the last level's "
              "values are the relative change between the two finest grids"},
-            {"case", "level", "points_per_wavelength", "actual_points_per_wavelength", "hull_panels", "hull_panels_wetted", "free_surface_cells",
-             "Cw", "Cw_wave_cut", "sinkage_m", "sinkage_over_L", "trim_deg", "trim_rad", "iterations", "converged", "seconds",
-             "Cw_change_vs_previous_level", "sinkage_change_vs_previous_level", "trim_change_vs_previous_level",
-             "message"},
+            level_columns(),
+            rows);
+  return summary;
+}
+
+/// The Wigley's trim falls level by level in the grid study; refining the hull panels (along
+/// and around) and the free surface one at a time says which of them moves it.
+std::vector<std::string> run_wigley_trim_split(const Plan& plan, const fs::path& folder) {
+  std::vector<Row> rows;
+  std::vector<std::string> summary;
+  std::unique_ptr<WigleyCase> wigley;
+  for (const auto& [name, levels] : plan.wigley_trim_split)
+    grid_convergence_sweep(rows, summary, name, levels,
+                           [&](const GridLevel& l) {
+                             wigley = std::make_unique<WigleyCase>(
+                                 classic_wigley(10, 1.6, 0.30, l.length_panels, l.girth_panels));
+                             return wigley->problem;
+                           },
+                           SteadyOptions{}, plan.grid_convergence_grid);
+  write_csv(folder / "wigley_trim_split.csv",
+            {"Seakeep steady validation: the classic Wigley of the grid-convergence study (L = 1 m, L/B = 10, "
+             "B/T = 1.6, Fn 0.30, nonlinear, free sinkage and trim, the same problem and options) with one "
+             "thing refined at a time: hull_length (panels along the hull), hull_girth (panels around it), "
+             "free_surface (cells per Kelvin wavelength); " +
+                 plan.grid_convergence_grid.describe() + quick_note(plan),
+             "columns as grid_convergence.csv; case = the sweep, *_change_vs_previous_level within it"},
+            level_columns(),
             rows);
   return summary;
 }
@@ -908,6 +946,7 @@ int main(int argc, char** argv) {
                                    {"wigley_cw", run_wigley_cw},
                                    {"wigley_profile_fn025", run_wigley_profile},
                                    {"grid_convergence", run_grid_convergence},
+                                   {"wigley_trim_split", run_wigley_trim_split},
                                    {"s175_paper", run_s175_paper}};
   std::vector<PartOutcome> outcomes;
   bool failed = false;
