@@ -38,11 +38,13 @@ TEST(SeakeepingRunWarnings, TheGridChecksReachTheRun) {
   for (const std::string& w : run.warnings) std::cout << "warning: " << w << "\n";
   // The classical variant's grid is the steady one on the calm waterline: the same finding,
   // listed once for both.
-  EXPECT_TRUE(has_warning(run, "full variant, steady flow, and classical variant, unsteady grid: ",
+  EXPECT_TRUE(has_warning(run, "full variant, steady flow; classical variant, unsteady grid: ",
                           "cells per Kelvin wavelength"));
   EXPECT_EQ(std::count_if(run.warnings.begin(), run.warnings.end(),
                           [](const std::string& w) { return w.find("cells per Kelvin wavelength") != std::string::npos; }),
             1);
+  // The unsteady resolution check finds the same for both variants: one line naming both.
+  EXPECT_TRUE(has_warning(run, "full and classical variants: ", "shortest incident wave"));
   // The full variant's unsteady problem is on the steady grid: checked once, not twice.
   EXPECT_FALSE(has_warning(run, "full variant, unsteady grid: ", "cells per Kelvin wavelength"));
 }

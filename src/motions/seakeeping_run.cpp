@@ -104,6 +104,33 @@ std::vector<std::string> check_unsteady_grid(const UnsteadyResolution& r, real s
   return findings;
 }
 
+namespace {
+
+/// "full variant", "full and classical variants", "full, classical and fixed_attitude
+/// variants, steady flow", or, where the grids differ, "full variant, steady flow; classical
+/// variant, unsteady grid".
+std::string concerning(const std::vector<std::pair<std::string, std::string>>& about) {
+  auto listed = [](const std::vector<std::string>& names) {
+    std::string out;
+    for (size_t i = 0; i < names.size(); ++i)
+      out += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + names[i];
+    return out;
+  };
+  const bool one_grid = std::all_of(about.begin(), about.end(), [&](const auto& a) { return a.second == about[0].second; });
+  if (one_grid) {
+    std::vector<std::string> variants;
+    for (const auto& a : about) variants.push_back(a.first);
+    return listed(variants) + (variants.size() == 1 ? " variant" : " variants") +
+           (about[0].second.empty() ? "" : ", " + about[0].second);
+  }
+  std::string out;
+  for (const auto& [variant, grid] : about)
+    out += (out.empty() ? "" : "; ") + variant + " variant" + (grid.empty() ? "" : ", " + grid);
+  return out;
+}
+
+}  // namespace
+
 SeakeepingRun run_seakeeping(const SteadyProblem& problem, const SteadyOptions& steady_options,
                              const MassProperties& body_mass, const SeakeepingOptions& options,
                              const SeakeepingProgress& progress) {
@@ -115,15 +142,16 @@ SeakeepingRun run_seakeeping(const SteadyProblem& problem, const SteadyOptions& 
   };
   // One entry per distinct finding: the classical variant's grid is the steady grid with the
   // calm waterline as its inner edge, so its check often repeats a steady flow's word for
-  // word; such a finding is listed once, with every variant and grid it concerns.
-  std::vector<std::pair<std::string, std::string>> grid_findings;  // (who, text)
-  auto warn = [&](const std::string& who, const std::string& text) {
-    for (auto& [already, same] : grid_findings)
-      if (same == text) {
-        already += ", and " + who;
-        return;
-      }
-    grid_findings.emplace_back(who, text);
+  // word; such a finding is listed once, with every variant (and grid) it concerns.
+  struct Finding {
+    std::string text;
+    std::vector<std::pair<std::string, std::string>> about;  // (variant, which grid; may be empty)
+  };
+  std::vector<Finding> grid_findings;
+  auto warn = [&](Variant v, const std::string& grid, const std::string& text) {
+    auto same = std::find_if(grid_findings.begin(), grid_findings.end(), [&](const Finding& f) { return f.text == text; });
+    if (same == grid_findings.end()) same = grid_findings.insert(grid_findings.end(), Finding{text, {}});
+    same->about.emplace_back(to_string(v), grid);
   };
   const real U = problem.speed_m_s, g = problem.g;
   bool oblique = false;
@@ -168,13 +196,13 @@ SeakeepingRun run_seakeeping(const SteadyProblem& problem, const SteadyOptions& 
                       b.steady->dynamic_sinkage_m(), b.steady->dynamic_trim_rad() * 180 / pi));
       // The steady grid's pre-solve findings, which steady.json alone would otherwise keep.
       for (const std::string& w : b.steady->warnings)
-        warn(fmt::format("{} variant, steady flow", to_string(v)), w);
+        warn(v, "steady flow", w);
       domain = steady_domain(*b.steady, 0.25, options.surface_grid ? &*options.surface_grid : nullptr);
     }
     // A grid the steady solver did not check: the classical variant's, or a grid of its own.
     if (key == BaseFlow::uniform || options.surface_grid)
       for (const std::string& w : domain.grid.check(kelvin_wavelength(U, g)))
-        warn(fmt::format("{} variant, unsteady grid", to_string(v)), w);
+        warn(v, "unsteady grid", w);
     if (options.whole_domain) domain = whole_domain(domain);
     const UnsteadyResolution& resolution = b.resolution =
         unsteady_resolution(domain.grid.spacing_m(), domain.grid.options().source_height_spacings, U, g,
@@ -185,7 +213,7 @@ SeakeepingRun run_seakeeping(const SteadyProblem& problem, const SteadyOptions& 
                       to_string(v), resolution.radiated_wavelength_m, resolution.radiated_tau,
                       resolution.radiated_cells, resolution.radiated_discrete_wavenumber_ratio));
     for (const std::string& w : check_unsteady_grid(resolution, domain.grid.spacing_m()))
-      warn(fmt::format("{} variant", to_string(v)), w);
+      warn(v, "", w);
     t = Clock::now();
     const Vec3 propeller = domain.attitude.to_earth(options.propeller_m);
     b.solver.emplace(std::move(domain), oblique || options.whole_domain, propeller);
@@ -277,7 +305,7 @@ SeakeepingRun run_seakeeping(const SteadyProblem& problem, const SteadyOptions& 
     run.setups.push_back(std::move(setup));
   }
   run.frequencies_s = solving_s;
-  for (const auto& [who, text] : grid_findings) run.warnings.push_back(who + ": " + text);
+  for (const Finding& f : grid_findings) run.warnings.push_back(concerning(f.about) + ": " + f.text);
   return run;
 }
 
