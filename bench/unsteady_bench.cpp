@@ -1,13 +1,16 @@
 // The per-frequency hot path of the seakeeping run at the S-175 example's resolution
 // (630 hull panels, ~1300 free-surface points on the half, classical base flow, head seas):
-// combining L0 + i w L1 - w^2 L2, factoring it through ComplexDenseLu, and, side by side,
-// a bare LAPACK zgetrf of a random matrix of the same size (the ratio docs/performance.md
-// quotes).
+// combining L0 + i w L1 - w^2 L2, as the system itself in fresh memory (a strided transpose
+// of the stored parts, as the run did before) and, side by side, as its transpose, fresh or
+// in the memory of the last factors as the run does now; the old combine with its
+// factorisation; our factorisation alone; and a bare LAPACK zgetrf of a random matrix of the
+// same size (the ratios docs/performance.md quotes).
 #include <benchmark/benchmark.h>
 #include <lapacke.h>
 
 #include <cmath>
 #include <random>
+#include <utility>
 
 #include "io/case_model.hpp"
 #include "seakeeping/unsteady_operator.hpp"
@@ -32,11 +35,45 @@ void BM_Combine(benchmark::State& state) {
   state.counters["N"] = real(op.size());
 }
 
+void BM_CombineTransposed(benchmark::State& state) {
+  const UnsteadyOperator& op = s175_operator();
+  for (auto _ : state) benchmark::DoNotOptimize(op.system_transposed(omega_e));
+  state.counters["N"] = real(op.size());
+}
+
+void BM_CombineTransposedInPlace(benchmark::State& state) {
+  const UnsteadyOperator& op = s175_operator();
+  ComplexMatrix t;
+  for (auto _ : state) {
+    op.system_transposed(omega_e, t);
+    benchmark::DoNotOptimize(t.data());
+  }
+  state.counters["N"] = real(op.size());
+}
+
 void BM_CombineAndFactor(benchmark::State& state) {
   const UnsteadyOperator& op = s175_operator();
   for (auto _ : state) {
     ComplexDenseLu lu(op.system(omega_e));
     benchmark::DoNotOptimize(lu);
+  }
+  state.counters["N"] = real(op.size());
+}
+
+/// The factorisation alone, as the run's "factor" timer sees it: the transpose built
+/// (untimed) in the memory of the last factors, as WaveLoadSolver does, then factored.
+void BM_Factor(benchmark::State& state) {
+  const UnsteadyOperator& op = s175_operator();
+  ComplexMatrix memory;
+  for (auto _ : state) {
+    state.PauseTiming();
+    op.system_transposed(omega_e, memory);
+    state.ResumeTiming();
+    ComplexDenseLu lu(std::move(memory), ComplexDenseLu::Given::transpose);
+    benchmark::DoNotOptimize(lu);
+    state.PauseTiming();
+    memory = std::move(lu).release();
+    state.ResumeTiming();
   }
   state.counters["N"] = real(op.size());
 }
@@ -61,7 +98,10 @@ void BM_BareZgetrf(benchmark::State& state) {
 }
 
 BENCHMARK(BM_Combine)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_CombineTransposed)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_CombineTransposedInPlace)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_CombineAndFactor)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Factor)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_BareZgetrf)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

@@ -66,7 +66,7 @@ std::vector<HeaveAndPitch> s175_classical(real side_lengths, const std::vector<r
   options.grid.points_per_wavelength = 10;
   options.grid.cells_along_hull = 20;
   options.grid.side_lengths = side_lengths;
-  const WaveLoadSolver solver(classical_domain(s175.problem, options), false, Vec3(-L / 2, 0, -1));
+  WaveLoadSolver solver(classical_domain(s175.problem, options), false, Vec3(-L / 2, 0, -1));
   std::vector<HeaveAndPitch> out;
   for (const real nd : frequencies) {
     const real omega_e = nd / std::sqrt(L / g);

@@ -118,7 +118,7 @@ struct RadiationOnHull {
   ComplexMatrix potential, potential_x;
 };
 
-RadiationOnHull solve_heave_and_pitch(const WaveLoadSolver& solver, real omega_e) {
+RadiationOnHull solve_heave_and_pitch(WaveLoadSolver& solver, real omega_e) {
   const UnsteadyDomain& d = solver.domain();
   const real U = d.speed_m_s;
   const complex i(0, 1);
@@ -216,7 +216,7 @@ TEST(NeumannKelvinReciprocity, WaterlineTermClosesTheIdentityOnWigleyIII) {
         testing::load_case("examples/wigley3_journee.yaml", level.length_panels, level.girth_panels);
     SteadyOptions steady;
     steady.grid.points_per_wavelength = level.points_per_wavelength;
-    const WaveLoadSolver solver(classical_domain(c.problem, steady), false, Vec3::Zero());
+    WaveLoadSolver solver(classical_domain(c.problem, steady), false, Vec3::Zero());
     const UnsteadyDomain& d = solver.domain();
     const HullPoints hull = hull_points(d);
     const ForeAftMirror mirror = fore_aft_mirror(d.hull);

@@ -25,7 +25,7 @@ DenseVector DenseLu::solve(const DenseVector& rhs) const {
   return x;
 }
 
-ComplexDenseLu::ComplexDenseLu(ComplexMatrix matrix) : factors_(std::move(matrix)) {
+ComplexDenseLu::ComplexDenseLu(ComplexMatrix matrix, Given given) : factors_(std::move(matrix)), given_(given) {
   if (factors_.rows() != factors_.cols())
     throw std::invalid_argument("ComplexDenseLu: matrix not square");
   const int n = int(factors_.rows());
@@ -42,7 +42,8 @@ ComplexDenseLu::ComplexDenseLu(ComplexMatrix matrix) : factors_(std::move(matrix
 ComplexMatrix ComplexDenseLu::solve(const ComplexMatrix& rhs) const {
   ComplexMatrix x = rhs;
   const int n = int(factors_.rows());
-  LAPACKE_zgetrs(LAPACK_COL_MAJOR, 'N', n, int(x.cols()),
+  // Factors of A^T: (A^T)^T x = b is zgetrs with 'T' (transpose, not conjugate).
+  LAPACKE_zgetrs(LAPACK_COL_MAJOR, given_ == Given::transpose ? 'T' : 'N', n, int(x.cols()),
                  reinterpret_cast<const lapack_complex_double*>(factors_.data()), n, pivots_.data(),
                  reinterpret_cast<lapack_complex_double*>(x.data()), n);
   return x;

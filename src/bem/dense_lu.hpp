@@ -2,6 +2,7 @@
 // Dense LU factorisation through LAPACK (dgetrf/dgetrs, multithreaded in OpenBLAS): the
 // direct solvers of the steady problem's real and the unsteady problem's complex
 // unsymmetric systems (method.md sec. 7).
+#include <utility>
 #include <vector>
 
 #include "bem/neumann_solver.hpp"
@@ -27,15 +28,24 @@ using ComplexMatrix = Eigen::Matrix<complex, Eigen::Dynamic, Eigen::Dynamic>;
 /// shared by its four right-hand sides.
 class ComplexDenseLu {
  public:
+  /// What the matrix handed over is: the system A itself, or its transpose A^T (which some
+  /// operators can build with contiguous writes where A would need a strided transpose).
+  /// Either way solve() solves A x = b: for A^T through zgetrs' transposed solve.
+  enum class Given { system, transpose };
+
   ComplexDenseLu() = default;
-  explicit ComplexDenseLu(ComplexMatrix matrix);
+  explicit ComplexDenseLu(ComplexMatrix matrix, Given given = Given::system);
   Index size() const { return factors_.rows(); }
-  /// Solves for every column of `rhs`.
+  /// Solves A x = b for every column b of `rhs`.
   ComplexMatrix solve(const ComplexMatrix& rhs) const;
+  /// Hands the factors' memory back (the factorisation is gone), so that the next system of
+  /// the same size can be built in it without new pages.
+  ComplexMatrix release() && { return std::move(factors_); }
 
  private:
   ComplexMatrix factors_;
   std::vector<int> pivots_;
+  Given given_ = Given::system;
 };
 
 }  // namespace seakeep

@@ -302,6 +302,9 @@ SeakeepingRun run_seakeeping(const SteadyProblem& problem, const SteadyOptions& 
                         tm.combine_s, tm.factor_s, tm.solve_s, tm.forces_s, left));
         run.results.push_back(std::move(r));
       }
+    // A later variant on the same base flow takes these loads as they are: the solver's
+    // system memory is not needed again.
+    b.solver->release_workspace();
     run.setups.push_back(std::move(setup));
   }
   run.frequencies_s = solving_s;

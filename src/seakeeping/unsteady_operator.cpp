@@ -69,4 +69,23 @@ ComplexMatrix UnsteadyOperator::system(real omega_e) const {
   return a;
 }
 
+ComplexMatrix UnsteadyOperator::system_transposed(real omega_e) const {
+  ComplexMatrix t;
+  system_transposed(omega_e, t);
+  return t;
+}
+
+void UnsteadyOperator::system_transposed(real omega_e, ComplexMatrix& t) const {
+  const Index nh = hull_count, n = size();
+  t.resize(n, n);  // keeps the memory if the size is the same
+  t.leftCols(nh) = hull_normal_t.cast<complex>();
+  const real omega2 = omega_e * omega_e;
+#pragma omp parallel for
+  for (Index r = 0; r < surface_count; ++r) {
+    complex* column = t.col(nh + r).data();
+    const real *l0 = l0_t.col(r).data(), *l1 = l1_t.col(r).data(), *l2 = l2_t.col(r).data();
+    for (Index j = 0; j < n; ++j) column[j] = complex(l0[j] - omega2 * l2[j], omega_e * l1[j]);
+  }
+}
+
 }  // namespace seakeep

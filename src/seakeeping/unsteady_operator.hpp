@@ -28,6 +28,12 @@ struct UnsteadyOperator {
   Index size() const { return hull_count + surface_count; }
   /// The system matrix at encounter frequency omega_e.
   ComplexMatrix system(real omega_e) const;
+  /// Its transpose, which the stored parts give column by column with contiguous reads and
+  /// writes where system() must transpose; factor it with ComplexDenseLu::Given::transpose.
+  ComplexMatrix system_transposed(real omega_e) const;
+  /// The same into `into`, reusing its memory when it has the size already: a fresh N x N
+  /// complex matrix costs more in first-touch page faults than the combination itself.
+  void system_transposed(real omega_e, ComplexMatrix& into) const;
 };
 
 UnsteadyOperator assemble_unsteady_operator(const UnsteadyDomain& domain, ImageSystem images);

@@ -58,7 +58,7 @@ WaveLoadSolver::WaveLoadSolver(UnsteadyDomain domain, bool antisymmetric, Vec3 p
     propeller_row_[nh + j] = surface.influence(j, propeller_m_, gradient_only, false).gradient.x();
 }
 
-WaveLoads WaveLoadSolver::solve(const IncidentWave& wave, bool keep_hull_pressure) const {
+WaveLoads WaveLoadSolver::solve(const IncidentWave& wave, bool keep_hull_pressure) {
   const UnsteadyDomain& d = domain_;
   const real U = d.speed_m_s, rho = d.rho;
   WaveLoads out;
@@ -119,11 +119,11 @@ WaveLoads WaveLoadSolver::solve(const IncidentWave& wave, bool keep_hull_pressur
   for (const SymmetryClass& c : classes) {
     const UnsteadyOperator& op = *c.op;
     t = Clock::now();
-    ComplexMatrix a = op.system(omega_e);
+    op.system_transposed(omega_e, system_);
     out.timings.combine_s += seconds_since(t);
 
     t = Clock::now();
-    const ComplexDenseLu lu(std::move(a));
+    ComplexDenseLu lu(std::move(system_), ComplexDenseLu::Given::transpose);
     out.timings.factor_s += seconds_since(t);
 
     t = Clock::now();
@@ -146,6 +146,7 @@ WaveLoads WaveLoadSolver::solve(const IncidentWave& wave, bool keep_hull_pressur
           omega_e, wave.potential(x, c.part), wave.gradient(x, c.part), wave.hessian(x, c.part));
     }
     const ComplexMatrix strengths = lu.solve(rhs);
+    system_ = std::move(lu).release();
     out.timings.solve_s += seconds_since(t);
 
     t = Clock::now();

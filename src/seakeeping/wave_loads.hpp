@@ -62,7 +62,10 @@ class WaveLoadSolver {
   const UnsteadyDomain& domain() const { return domain_; }
   /// One incident wave; the antisymmetric class is solved only for oblique headings.
   /// `keep_hull_pressure`: also return the pressure of every problem on the hull.
-  WaveLoads solve(const IncidentWave& wave, bool keep_hull_pressure = false) const;
+  /// Not const: the system matrix's memory is kept from one call to the next.
+  WaveLoads solve(const IncidentWave& wave, bool keep_hull_pressure = false);
+  /// Frees the memory solve() keeps (one N x N complex matrix) when no more solves follow.
+  void release_workspace() { system_ = ComplexMatrix(); }
 
  private:
   UnsteadyDomain domain_;
@@ -74,6 +77,10 @@ class WaveLoadSolver {
   /// the diffracted inflow is this row times the strengths. On y = 0 the antisymmetric
   /// class adds nothing.
   DenseVector propeller_row_;
+  /// The memory of the system matrix, reused by every class and frequency: a fresh
+  /// N x N complex matrix costs about 30 times more in first-touch page faults than
+  /// combining the operator into it (docs/performance.md).
+  ComplexMatrix system_;
 };
 
 /// tau = omega_e U / g.
