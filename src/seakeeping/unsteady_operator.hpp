@@ -26,7 +26,8 @@ struct UnsteadyOperator {
   DenseMatrix hull_convective_t;  ///< V . grad phi at the hull points (V the steady velocity)
 
   Index size() const { return hull_count + surface_count; }
-  /// The system matrix at encounter frequency omega_e.
+  /// The system matrix at encounter frequency omega_e (the reference the transposed form
+  /// is tested against; the run builds system_transposed).
   ComplexMatrix system(real omega_e) const;
   /// Its transpose, which the stored parts give column by column with contiguous reads and
   /// writes where system() must transpose; factor it with ComplexDenseLu::Given::transpose.

@@ -88,16 +88,25 @@ using SurfaceInfluence = std::array<DenseMatrix, 9>;
 
 std::vector<Influence> flow_from(const SurfaceInfluence& influence, const DenseVector& strengths, real U) {
   std::array<DenseVector, 9> d;
-  for (int k = 0; k < 9; ++k) d[k] = influence[k].transpose() * strengths;
+  const bool with_hessian = influence[3].size() > 0;
+  for (int k = 0; k < (with_hessian ? 9 : 3); ++k) d[k] = influence[k].transpose() * strengths;
   std::vector<Influence> values(size_t(strengths.size() > 0 ? d[0].size() : 0));
   for (size_t i = 0; i < values.size(); ++i) {
     const Index r = Index(i);
     values[i].gradient = Vec3(d[0][r] - U, d[1][r], d[2][r]);
     Mat3& h = values[i].hessian;
-    h << d[3][r], d[4][r], d[5][r], d[4][r], d[6][r], d[7][r], d[5][r], d[7][r], d[8][r];
+    if (with_hessian)
+      h << d[3][r], d[4][r], d[5][r], d[4][r], d[6][r], d[7][r], d[5][r], d[7][r], d[8][r];
+    else
+      h.setZero();
   }
   return values;
 }
+
+/// Influence blocks the assembly keeps for the new surface flow: the three gradient blocks,
+/// and for a nonlinear iteration, whose next step linearises about this flow, the six
+/// Hessian blocks as well.
+int kept_influence_blocks(bool nonlinear) { return nonlinear ? 9 : 3; }
 
 /// The system matrix: hull rows d/dn = 0, free-surface rows the linearised condition;
 /// columns the hull panels, then the free-surface sources.
@@ -106,7 +115,7 @@ DenseMatrix assemble_steady_system(const PanelSources& hull, const PointSources&
                                    const std::vector<Vec3>& hull_normals,
                                    const std::vector<Vec3>& surface_points,
                                    const std::vector<LinearisedFreeSurfaceCondition>& conditions,
-                                   SurfaceInfluence& influence) {
+                                   SurfaceInfluence& influence, int blocks_kept) {
   const Index nh = hull.size(), nf = surface.size();
   DenseMatrix a(nh + nf, nh + nf);
   DenseMatrix surface_rows(nh + nf, nf);  // transposed, like `influence`
@@ -114,10 +123,16 @@ DenseMatrix assemble_steady_system(const PanelSources& hull, const PointSources&
   // (docs/performance.md).
   detail::advise_huge_pages(a);
   detail::advise_huge_pages(surface_rows);
-  for (DenseMatrix& m : influence) {
+  for (int k = 0; k < 9; ++k) {
+    DenseMatrix& m = influence[size_t(k)];
+    if (k >= blocks_kept) {
+      m.resize(0, 0);
+      continue;
+    }
     m.resize(nh + nf, nf);
     detail::advise_huge_pages(m);
   }
+  const bool keep_hessian = blocks_kept > 3;
   const std::vector<Index> self = own_source_indices(nh);
   AssemblyOptions options;
   options.self_source = self;
@@ -132,6 +147,7 @@ DenseMatrix assemble_steady_system(const PanelSources& hull, const PointSources&
     auto store = [&](Index column, const Influence& f) {
       surface_rows(column, i) = c.apply(f.gradient, f.hessian);
       for (int k = 0; k < 3; ++k) influence[size_t(k)](column, i) = f.gradient[k];
+      if (!keep_hessian) return;
       const Mat3& h = f.hessian;
       const real hessian[6] = {h(0, 0), h(0, 1), h(0, 2), h(1, 1), h(1, 2), h(2, 2)};
       for (int k = 0; k < 6; ++k) influence[size_t(3 + k)](column, i) = hessian[k];
@@ -244,12 +260,13 @@ SteadySolution solve_steady(const SteadyProblem& problem, const SteadyOptions& o
   FreeSurfaceGrid grid = free_surface_grid_for(problem, options);
   result.warnings = grid.check(wavelength);
   {
-    // The assembly holds the system, its free-surface rows and the nine influence blocks
-    // of SurfaceInfluence at once: n x n plus ten n x nf (the factorisation works in place).
+    // The assembly holds the system, its free-surface rows and the influence blocks it
+    // keeps at once: n x n plus ten n x nf, four in linear mode (the factorisation works in
+    // place).
     const auto nh = std::size_t(problem.hull->mesh(problem.static_attitude, Waterline{}, problem.hull_mesh)
                                     .mesh.panel_count());
     const auto nf = std::size_t(grid.size()), n = nh + nf;
-    require_memory(dense_matrix_bytes(n, n) + dense_matrix_bytes(n, nf, 10),
+    require_memory(dense_matrix_bytes(n, n) + dense_matrix_bytes(n, nf, 1 + size_t(kept_influence_blocks(nonlinear))),
                    fmt::format("the steady problem ({} hull panels and {} free-surface cells)", nh, nf),
                    "use fewer free-surface cells (steady.free_surface: points_per_wavelength, the extents, "
                    "transverse_growth) or hull panels (numerics.hull_panels)");
@@ -297,7 +314,7 @@ SteadySolution solve_steady(const SteadyProblem& problem, const SteadyOptions& o
     t = Clock::now();
     SurfaceInfluence influence;
     DenseMatrix a = assemble_steady_system(hull, surface, hull_points, hull_normals, points, conditions,
-                                           influence);
+                                           influence, kept_influence_blocks(nonlinear));
     DenseVector rhs(a.rows());
     for (Index i = 0; i < hull.size(); ++i) rhs[i] = U * hull_normals[size_t(i)].x();
     for (Index i = 0; i < surface.size(); ++i) rhs[hull.size() + i] = conditions[size_t(i)].rhs;
