@@ -13,6 +13,16 @@
 namespace seakeep {
 namespace {
 
+/// A real matrix times a complex one, as two real products: no complex copy of the real
+/// matrix (which costs more in page faults than the product).
+template <typename RealMatrix>
+ComplexMatrix real_times(const RealMatrix& a, const ComplexMatrix& b) {
+  ComplexMatrix out(a.rows(), b.cols());
+  out.real() = a * b.real();
+  out.imag() = a * b.imag();
+  return out;
+}
+
 /// One symmetry class: which modes it carries and which part of the wave.
 struct SymmetryClass {
   const UnsteadyOperator* op = nullptr;
@@ -151,8 +161,8 @@ WaveLoads WaveLoadSolver::solve(const IncidentWave& wave, bool keep_hull_pressur
 
     t = Clock::now();
     // Pressure at the hull points, -rho (i omega_e phi + V . grad phi), per column.
-    const ComplexMatrix potential = op.hull_potential_t.transpose().cast<complex>() * strengths;
-    const ComplexMatrix convective = op.hull_convective_t.transpose().cast<complex>() * strengths;
+    const ComplexMatrix potential = real_times(op.hull_potential_t.transpose(), strengths);
+    const ComplexMatrix convective = real_times(op.hull_convective_t.transpose(), strengths);
     const ComplexMatrix pressure = -rho * (i * omega_e * potential + convective);
     for (Index col = 0; col < columns; ++col) {
       Vec6c force = Vec6c::Zero();
