@@ -50,6 +50,17 @@ def thin_ship():
     return lines
 
 
+def thin_ship_beam():
+    """Sec. 4.3: Cw against Michell's integral as the thin Wigley gets thinner, draft kept."""
+    lines = ["    | L/B | free-surface cells | Cw | Michell Cw | difference |",
+             "    |---|---|---|---|---|"]
+    for r in rows("steady/thin_ship_beam.csv"):
+        lines.append(f"    | {round(float(r['length_over_beam']))} | {r['free_surface_cells']} | "
+                     f"{float(r['Cw']):.3e} | {float(r['Cw_michell']):.3e} | "
+                     f"{100 * float(r['relative_difference']):+.1f} % |")
+    return lines
+
+
 def wigley_cw():
     """Sec. 4.4: classic Wigley Cw against Fn on the default grids, with Michell's."""
     table = {}
@@ -324,7 +335,8 @@ def unit_test_figures():
     return ["```"] + lines + ["```"]
 
 
-TABLES = {"unit_test_figures": unit_test_figures, "thin_ship": thin_ship, "wigley_cw": wigley_cw, "wigley_profile": wigley_profile,
+TABLES = {"unit_test_figures": unit_test_figures, "thin_ship": thin_ship, "thin_ship_beam": thin_ship_beam,
+          "wigley_cw": wigley_cw, "wigley_profile": wigley_profile,
           "steady_grid_convergence": steady_grid_convergence, "wigley_trim_split": wigley_trim_split,
           "s175_paper": s175_paper,
           "wigley3_means": wigley3_means, "s175_variants": s175_variants,

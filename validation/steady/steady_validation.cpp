@@ -5,10 +5,10 @@
 // Usage: steady_validation OUTPUT_FOLDER [--quick] [--part NAME]
 //                          [--max-cell-width-spacings W] [--transverse-growth G]
 //                          [--source-height-spacings H]
-// Writes into OUTPUT_FOLDER: thin_ship.csv, wigley_cw.csv, wigley_profile_fn025.csv,
+// Writes into OUTPUT_FOLDER: thin_ship.csv, thin_ship_beam.csv, wigley_cw.csv, wigley_profile_fn025.csv,
 // wigley_profile_summary.csv, grid_convergence.csv, wigley_trim_split.csv, s175_paper.csv,
 // s175_paper_history.csv and run_times.csv. --quick runs coarser grids and fewer cases, to try the program out;
-// its numbers are not validation results. --part runs one part (thin_ship, wigley_cw,
+// its numbers are not validation results. --part runs one part (thin_ship, thin_ship_beam, wigley_cw,
 // wigley_profile_fn025, grid_convergence, wigley_trim_split, s175_paper). The last three
 // options change the free-surface cells of the grid-convergence levels and of the trim split
 // only (docs/validation.md sec. 4.7).
@@ -328,6 +328,9 @@ struct Plan {
   std::vector<GridLevel> wigley_levels, s175_levels;
   /// The Wigley's trim with one thing refined at a time: (name, levels).
   std::vector<std::pair<std::string, std::vector<GridLevel>>> wigley_trim_split;
+  /// The thin-ship limit itself: Fn, cells per wavelength and the L/B values (draft kept).
+  real thin_beam_froude = 0.30, thin_beam_points_per_wavelength = 90;
+  std::vector<real> thin_beam_length_over_beam;
   GridLevel s175_paper{0, 35, 18};  ///< points per wavelength chosen to match the paper's cells
   GridOverrides grid_convergence_grid;  ///< the grid-convergence levels only
 };
@@ -342,6 +345,7 @@ Plan full_plan() {
   p.wigley_trim_split = {{"hull_length", {{24, 56, 16}, {24, 80, 16}, {24, 112, 16}, {24, 160, 16}}},
                          {"hull_girth", {{24, 112, 11}, {24, 112, 16}, {24, 112, 22}, {24, 112, 32}}},
                          {"free_surface", {{17, 80, 16}, {24, 80, 16}, {34, 80, 16}}}};
+  p.thin_beam_length_over_beam = {20, 40, 80, 160};
   return p;
 }
 
@@ -355,6 +359,8 @@ Plan quick_plan() {
   p.wigley_levels = {{8, 20, 5}, {10, 28, 6}, {12, 34, 7}};
   p.s175_levels = {{8, 30, 10}, {10, 36, 12}, {12, 40, 14}};
   p.wigley_trim_split = {{"hull_length", {{8, 20, 5}, {8, 28, 5}}}, {"free_surface", {{8, 20, 5}, {10, 20, 5}}}};
+  p.thin_beam_points_per_wavelength = 30;
+  p.thin_beam_length_over_beam = {40, 80};
   return p;
 }
 
@@ -426,6 +432,45 @@ std::vector<std::string> run_thin_ship(const Plan& plan, const fs::path& folder)
              "the spacing, Cw0 = (h_A Cw_B - h_B Cw_A)/(h_A - h_B), h = 1/points_per_wavelength"},
             {"froude", "kind", "points_per_wavelength", "actual_points_per_wavelength", "free_surface_cells",
              "hull_panels", "Cw",
+             "Cw_michell", "relative_difference", "seconds"},
+            rows);
+  return summary;
+}
+
+/// Thin-ship theory is the limit B -> 0: the same draft (the L/B = 40, B/T = 1.6 hull's) and
+/// thinner and thinner hulls, at one grid whose every resolved wave is within 1 % (sources
+/// 2 spacings high, widths capped at 2; docs/free-surface.md).
+std::vector<std::string> run_thin_ship_beam(const Plan& plan, const fs::path& folder) {
+  std::vector<Row> rows;
+  std::vector<std::string> summary;
+  constexpr real draft_over_length = 1.0 / 64;  // the L/B = 40, B/T = 1.6 hull's
+  const real fn = plan.thin_beam_froude, ppw = plan.thin_beam_points_per_wavelength;
+  for (const real length_over_beam : plan.thin_beam_length_over_beam) {
+    WigleyCase c = classic_wigley(length_over_beam, 1 / (length_over_beam * draft_over_length), fn, 40, 8);
+    const real reference = michell_cw(c, fn);
+    SteadyOptions options;
+    options.mode = SteadyMode::linear;
+    options.grid = testing::compact_thin_ship_grid(ppw);
+    options.grid.source_height_spacings = 2;
+    options.grid.max_width_spacings = 2;
+    const Run r = solve(c.problem, options, fmt::format("thin ship L/B {}, Fn {:.2f}, {} points per wavelength",
+                                                        length_over_beam, fn, ppw));
+    const real cw = r.s.wave_resistance_coefficient;
+    rows.push_back({num(length_over_beam, 4), num(fn, 4), num(ppw, 4), std::to_string(r.s.grid.size()),
+                    std::to_string(r.s.hull_mesh.mesh.panel_count()), num(cw), num(reference),
+                    num(cw / reference - 1, 4), num(r.seconds, 4)});
+    summary.push_back(fmt::format("thin ship L/B {:>3}: Cw {:.4e}, Michell {:.4e}, {:+.1f} %", length_over_beam, cw,
+                                  reference, 100 * (cw / reference - 1)));
+  }
+  write_csv(folder / "thin_ship_beam.csv",
+            {"Seakeep steady validation: thin-ship limit in the beam, " + quick_note(plan),
+             "Hull: classic Wigley, L = 1 m, T/L = 1/64 (the thin_ship.csv hull's draft), L/B as given, 40 x 8 "
+             "panels on the half hull, fixed at its design draft (linear mode: one Kelvin step on z = 0)",
+             "Free-surface grid: as thin_ship.csv (transverse_growth 1.1, side 0.4 L, behind 0.5 L, ahead 0.3 L) "
+             "but sources 2 spacings high and cell widths capped at 2 spacings",
+             "Cw and Cw_michell as in thin_ship.csv; relative_difference = Cw / Cw_michell - 1; seconds = wall "
+             "time of the solve"},
+            {"length_over_beam", "froude", "points_per_wavelength", "free_surface_cells", "hull_panels", "Cw",
              "Cw_michell", "relative_difference", "seconds"},
             rows);
   return summary;
@@ -943,6 +988,7 @@ int main(int argc, char** argv) {
   std::cout << "Seakeep steady validation into " << folder.string() << " (" << quick_note(plan) << ")\n";
 
   const std::vector<Part> parts = {{"thin_ship", run_thin_ship},
+                                   {"thin_ship_beam", run_thin_ship_beam},
                                    {"wigley_cw", run_wigley_cw},
                                    {"wigley_profile_fn025", run_wigley_profile},
                                    {"grid_convergence", run_grid_convergence},
