@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <mutex>
+#include <tuple>
 #include <vector>
 
 #include "core/nearest_root.hpp"
@@ -93,6 +96,15 @@ real discrete_kelvin_wavenumber_oblique(real points_per_wavelength, real height_
 
 ObliqueDispersionError worst_resolved_kelvin_wave(real points_per_wavelength, real height_over_spacing,
                                                   real cells) {
+  // Remembered: the pre-solve check asks the same question before the solve and in it, and
+  // on fine grids (100+ cells per wavelength) each answer takes seconds of lattice sums.
+  static std::mutex mutex;
+  static std::map<std::tuple<real, real, real>, ObliqueDispersionError> known;
+  const auto key = std::make_tuple(points_per_wavelength, height_over_spacing, cells);
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    if (const auto it = known.find(key); it != known.end()) return it->second;
+  }
   ObliqueDispersionError e;
   if (!(points_per_wavelength >= cells)) return e;  // not even the transverse wave
   e.largest_theta_rad = std::acos(std::sqrt(cells / points_per_wavelength));
@@ -107,6 +119,8 @@ ObliqueDispersionError worst_resolved_kelvin_wave(real points_per_wavelength, re
       e.at_theta_rad = theta;
     }
   }
+  const std::lock_guard<std::mutex> lock(mutex);
+  known.emplace(key, e);
   return e;
 }
 
