@@ -205,5 +205,41 @@ TEST(MichellIntegral, ThinWigleyValues) {
   }
 }
 
+TEST(MichellIntegral, ShareOfTheShortDivergentWaves) {
+  // How much of the thin hull's Michell resistance lies in waves a free-surface grid can
+  // carry: a wave of wavenumber k = k0 lambda^2 (lambda = sec theta) has ppw / lambda^2 cells
+  // per wavelength on a grid of ppw cells per Kelvin wavelength, and the pre-solve check
+  // counts it resolved from 8 on, so up to k = ppw / 8 k0 (docs/validation.md sec. 4.3).
+  // The share is the integral in s = acosh(lambda) (integrand cosh^2 s |F|^2) up to the
+  // cut, over the whole; the whole is checked against michell_wave_resistance.
+  for (const real fn : {0.30, 0.35, 0.40}) {
+    const real k0 = 1 / (fn * fn);
+    auto integrand = [&](real s) {
+      const real lambda = std::cosh(s);
+      return lambda * lambda * testing::michell_amplitude_squared(lambda, k0, thin_b, thin_t);
+    };
+    const real s_max = std::acosh(40.0);  // k up to 1600 k0; the rest is below 1e-6
+    const int steps = 400000;
+    const real ds = s_max / steps;
+    std::vector<real> below(steps + 1, 0.0);  // integral from 0 to s_i
+    for (int i = 0; i < steps; ++i) below[size_t(i) + 1] = below[size_t(i)] + ds * integrand((i + 0.5) * ds);
+    const real whole = below.back();
+    EXPECT_NEAR(4 * k0 * whole / pi / michell_wave_resistance(fn, thin_b, thin_t).rw_nondimensional, 1.0, 1e-4)
+        << "Fn " << fn;
+    real previous = 0;
+    for (const real cells : {60.0, 90.0, 130.0}) {
+      const real k_cut = cells / 8;
+      const int i = int(std::acosh(std::sqrt(k_cut)) / ds);
+      const real share = below[size_t(i)] / whole;
+      std::printf("thin Wigley L/B 40, Fn %.2f: waves up to %.2f k0 (%g cells per Kelvin wavelength) carry %.1f %% "
+                  "of Michell's resistance\n",
+                  fn, k_cut, cells, 100 * share);
+      EXPECT_GT(share, previous);
+      EXPECT_LT(share, 1.0);
+      previous = share;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace seakeep
