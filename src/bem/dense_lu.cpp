@@ -7,7 +7,7 @@
 
 namespace seakeep {
 
-DenseLu::DenseLu(DenseMatrix matrix) : factors_(std::move(matrix)) {
+DenseLu::DenseLu(DenseMatrix matrix, Given given) : factors_(std::move(matrix)), given_(given) {
   if (factors_.rows() != factors_.cols()) throw std::invalid_argument("DenseLu: matrix not square");
   const int n = int(factors_.rows());
   pivots_.resize(size_t(n));
@@ -21,7 +21,8 @@ DenseLu::DenseLu(DenseMatrix matrix) : factors_(std::move(matrix)) {
 DenseVector DenseLu::solve(const DenseVector& rhs) const {
   DenseVector x = rhs;
   const int n = int(factors_.rows());
-  LAPACKE_dgetrs(LAPACK_COL_MAJOR, 'N', n, 1, factors_.data(), n, pivots_.data(), x.data(), n);
+  LAPACKE_dgetrs(LAPACK_COL_MAJOR, given_ == Given::transpose ? 'T' : 'N', n, 1, factors_.data(), n,
+                 pivots_.data(), x.data(), n);
   return x;
 }
 

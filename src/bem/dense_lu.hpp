@@ -9,17 +9,25 @@
 
 namespace seakeep {
 
+/// What a factorisation is handed: the system A itself, or its transpose A^T (which some
+/// assemblies can write with contiguous stores where A would need a strided transpose).
+/// Either way solve() solves A x = b: for A^T through getrs' transposed solve.
+enum class LuInput { system, transpose };
+
 class DenseLu {
  public:
+  using Given = LuInput;
   DenseLu() = default;
   /// Factors `matrix` in place of a copy; throws std::runtime_error if it is singular.
-  explicit DenseLu(DenseMatrix matrix);
+  explicit DenseLu(DenseMatrix matrix, Given given = Given::system);
   Index size() const { return factors_.rows(); }
+  /// Solves A x = b.
   DenseVector solve(const DenseVector& rhs) const;
 
  private:
   DenseMatrix factors_;
   std::vector<int> pivots_;
+  Given given_ = Given::system;
 };
 
 using ComplexMatrix = Eigen::Matrix<complex, Eigen::Dynamic, Eigen::Dynamic>;
@@ -28,10 +36,7 @@ using ComplexMatrix = Eigen::Matrix<complex, Eigen::Dynamic, Eigen::Dynamic>;
 /// shared by its four right-hand sides.
 class ComplexDenseLu {
  public:
-  /// What the matrix handed over is: the system A itself, or its transpose A^T (which some
-  /// operators can build with contiguous writes where A would need a strided transpose).
-  /// Either way solve() solves A x = b: for A^T through zgetrs' transposed solve.
-  enum class Given { system, transpose };
+  using Given = LuInput;
 
   ComplexDenseLu() = default;
   explicit ComplexDenseLu(ComplexMatrix matrix, Given given = Given::system);

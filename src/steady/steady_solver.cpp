@@ -108,21 +108,21 @@ std::vector<Influence> flow_from(const SurfaceInfluence& influence, const DenseV
 /// Hessian blocks as well.
 int kept_influence_blocks(bool nonlinear) { return nonlinear ? 9 : 3; }
 
-/// The system matrix: hull rows d/dn = 0, free-surface rows the linearised condition;
-/// columns the hull panels, then the free-surface sources.
-DenseMatrix assemble_steady_system(const PanelSources& hull, const PointSources& surface,
+/// The system matrix, transposed (factor it with DenseLu::Given::transpose): rows of A the
+/// hull points (d/dn = 0), then the free-surface points (the linearised condition); columns
+/// the hull panels, then the free-surface sources. A^T is what the assembly writes
+/// contiguously, one field point's coefficients per column, like `influence`.
+DenseMatrix assemble_steady_system_transposed(const PanelSources& hull, const PointSources& surface,
                                    const std::vector<Vec3>& hull_points,
                                    const std::vector<Vec3>& hull_normals,
                                    const std::vector<Vec3>& surface_points,
                                    const std::vector<LinearisedFreeSurfaceCondition>& conditions,
                                    SurfaceInfluence& influence, int blocks_kept) {
   const Index nh = hull.size(), nf = surface.size();
-  DenseMatrix a(nh + nf, nh + nf);
-  DenseMatrix surface_rows(nh + nf, nf);  // transposed, like `influence`
+  DenseMatrix at(nh + nf, nh + nf);
   // Written once and large: transparent huge pages spare most of the first-touch faults
   // (docs/performance.md).
-  detail::advise_huge_pages(a);
-  detail::advise_huge_pages(surface_rows);
+  detail::advise_huge_pages(at);
   for (int k = 0; k < 9; ++k) {
     DenseMatrix& m = influence[size_t(k)];
     if (k >= blocks_kept) {
@@ -136,8 +136,8 @@ DenseMatrix assemble_steady_system(const PanelSources& hull, const PointSources&
   const std::vector<Index> self = own_source_indices(nh);
   AssemblyOptions options;
   options.self_source = self;
-  a.topLeftCorner(nh, nh) = assemble_normal_derivative(hull_points, hull_normals, hull, options);
-  a.topRightCorner(nh, nf) = assemble_normal_derivative(hull_points, hull_normals, surface);
+  at.topLeftCorner(nh, nh) = assemble_normal_derivative(hull_points, hull_normals, hull, options).transpose();
+  at.bottomLeftCorner(nf, nh) = assemble_normal_derivative(hull_points, hull_normals, surface).transpose();
   const DerivativeSet gradient_and_hessian{false, true, true, false};
   const long n = long(nf);
 #pragma omp parallel for schedule(dynamic, 8)
@@ -145,7 +145,7 @@ DenseMatrix assemble_steady_system(const PanelSources& hull, const PointSources&
     const Vec3& x = surface_points[size_t(i)];
     const LinearisedFreeSurfaceCondition& c = conditions[size_t(i)];
     auto store = [&](Index column, const Influence& f) {
-      surface_rows(column, i) = c.apply(f.gradient, f.hessian);
+      at(column, nh + i) = c.apply(f.gradient, f.hessian);
       for (int k = 0; k < 3; ++k) influence[size_t(k)](column, i) = f.gradient[k];
       if (!keep_hessian) return;
       const Mat3& h = f.hessian;
@@ -155,8 +155,7 @@ DenseMatrix assemble_steady_system(const PanelSources& hull, const PointSources&
     for (Index j = 0; j < nh; ++j) store(j, hull.influence(j, x, gradient_and_hessian, false));
     for (Index j = 0; j < nf; ++j) store(nh + j, surface.influence(j, x, gradient_and_hessian, false));
   }
-  a.bottomRows(nf) = surface_rows.transpose();
-  return a;
+  return at;
 }
 
 struct HullLoads {
@@ -260,13 +259,12 @@ SteadySolution solve_steady(const SteadyProblem& problem, const SteadyOptions& o
   FreeSurfaceGrid grid = free_surface_grid_for(problem, options);
   result.warnings = grid.check(wavelength);
   {
-    // The assembly holds the system, its free-surface rows and the influence blocks it
-    // keeps at once: n x n plus ten n x nf, four in linear mode (the factorisation works in
-    // place).
+    // The assembly holds the (transposed) system and the influence blocks it keeps at once:
+    // n x n plus nine n x nf, three in linear mode (the factorisation works in place).
     const auto nh = std::size_t(problem.hull->mesh(problem.static_attitude, Waterline{}, problem.hull_mesh)
                                     .mesh.panel_count());
     const auto nf = std::size_t(grid.size()), n = nh + nf;
-    require_memory(dense_matrix_bytes(n, n) + dense_matrix_bytes(n, nf, 1 + size_t(kept_influence_blocks(nonlinear))),
+    require_memory(dense_matrix_bytes(n, n) + dense_matrix_bytes(n, nf, size_t(kept_influence_blocks(nonlinear))),
                    fmt::format("the steady problem ({} hull panels and {} free-surface cells)", nh, nf),
                    "use fewer free-surface cells (steady.free_surface: points_per_wavelength, the extents, "
                    "transverse_growth) or hull panels (numerics.hull_panels)");
@@ -313,15 +311,15 @@ SteadySolution solve_steady(const SteadyProblem& problem, const SteadyOptions& o
 
     t = Clock::now();
     SurfaceInfluence influence;
-    DenseMatrix a = assemble_steady_system(hull, surface, hull_points, hull_normals, points, conditions,
-                                           influence, kept_influence_blocks(nonlinear));
-    DenseVector rhs(a.rows());
+    DenseMatrix at = assemble_steady_system_transposed(hull, surface, hull_points, hull_normals, points,
+                                                       conditions, influence, kept_influence_blocks(nonlinear));
+    DenseVector rhs(at.rows());
     for (Index i = 0; i < hull.size(); ++i) rhs[i] = U * hull_normals[size_t(i)].x();
     for (Index i = 0; i < surface.size(); ++i) rhs[hull.size() + i] = conditions[size_t(i)].rhs;
     step.assembly_s = seconds_since(t);
 
     t = Clock::now();
-    const DenseLu lu(std::move(a));
+    const DenseLu lu(std::move(at), DenseLu::Given::transpose);
     const DenseVector strengths = lu.solve(rhs);
     step.factorisation_s = seconds_since(t);
 

@@ -7,9 +7,9 @@
 #   steady.free_surface.max_cell_width_spacings: 2 (or 3)
 #   steady.free_surface side_lengths / behind_lengths / ahead_lengths
 #   steady.free_surface.source_height_spacings: 2
-#   steady.free_surface.points_per_wavelength: 130 or 180 (180: 64 s, 9.6 GB), alone or with
+#   steady.free_surface.points_per_wavelength: 130 or 180 (180: about 1 min, 7.4 GiB), alone or with
 #     source_height_spacings: 2 and max_cell_width_spacings: 2 or 3 (130 cells, capped at 2:
-#     1.9 min, 15.7 GB)
+#     about 1.7 min, 12.1 GiB peak)
 #   steady.free_surface.transverse_growth: 1.0 (with points_per_wavelength: 60)
 #   numerics.hull_panels length 80 or 160, girth 16
 #   hull.beam_m: 0.05 or 0.0125 (draft kept): thicker and thinner
