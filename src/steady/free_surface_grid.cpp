@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -17,6 +18,22 @@ namespace {
 /// A wave with this many cells per wavelength counts as resolved (as for the unsteady waves,
 /// which are within 1 % from 8 cells on at the default height).
 constexpr int resolved_cells_per_wave = 8;
+
+/// How far the grid carries the Kelvin waves off their wavenumber at a source height.
+struct KelvinDispersion {
+  real transverse = 0;        ///< discrete / exact wavenumber along x (NaN: no wave)
+  real transverse_error = 0;  ///< |that - 1|, infinite where there is no wave
+  ObliqueDispersionError oblique;
+  real worst() const { return std::max(transverse_error, oblique.worst_relative_error); }
+};
+
+KelvinDispersion kelvin_dispersion(real cells_per_wavelength, real height_spacings) {
+  KelvinDispersion d;
+  d.transverse = discrete_kelvin_wavenumber_3d(cells_per_wavelength, height_spacings);
+  d.transverse_error = std::isnan(d.transverse) ? std::numeric_limits<real>::infinity() : std::abs(d.transverse - 1);
+  d.oblique = worst_resolved_kelvin_wave(cells_per_wavelength, height_spacings, resolved_cells_per_wave);
+  return d;
+}
 
 }  // namespace
 
@@ -169,34 +186,31 @@ std::vector<std::string> FreeSurfaceGrid::check(real kelvin_wavelength_m) const 
   // about 20 cells per wavelength on, before the transverse one does. One finding for both,
   // with the height that would do better.
   const real h = options_.source_height_spacings;
-  const real k = discrete_kelvin_wavenumber_3d(ppw, h);
-  const ObliqueDispersionError oblique = worst_resolved_kelvin_wave(ppw, h, resolved_cells_per_wave);
-  const bool transverse_off = !(std::abs(k - 1) <= 0.01);
-  const bool divergent_off = !(oblique.worst_relative_error <= 0.01);
+  const KelvinDispersion now = kelvin_dispersion(ppw, h);
+  const bool transverse_off = !(now.transverse_error <= 0.01);
+  const bool divergent_off = !(now.oblique.worst_relative_error <= 0.01);
   if (transverse_off || divergent_off) {
     std::vector<std::string> parts;
     if (transverse_off)
       parts.push_back(fmt::format("the discrete Kelvin wavenumber is {} of g/U^2",
-                                  std::isnan(k) ? std::string("none") : fmt::format("{:.4f}", k)));
+                                  std::isnan(now.transverse) ? std::string("none")
+                                                             : fmt::format("{:.4f}", now.transverse)));
     if (divergent_off)
       parts.push_back(fmt::format("the divergent waves it resolves ({} or more cells per wavelength, up to "
                                   "{:.0f} deg off the x axis) are carried up to {:.1f} % off their wavenumber "
                                   "(at {:.0f} deg)",
-                                  resolved_cells_per_wave, oblique.largest_theta_rad * 180 / pi,
-                                  100 * oblique.worst_relative_error, oblique.at_theta_rad * 180 / pi));
+                                  resolved_cells_per_wave, now.oblique.largest_theta_rad * 180 / pi,
+                                  100 * now.oblique.worst_relative_error, now.oblique.at_theta_rad * 180 / pi));
     std::string text = fmt::format("free surface: at {:.1f} cells per wavelength and sources {:.2f} spacings "
                                    "high, {} (more than 1 % off; docs/free-surface.md)",
                                    ppw, h, fmt::join(parts, ", and "));
     constexpr real better_height = 2;
     if (h != better_height) {
-      const real k2 = discrete_kelvin_wavenumber_3d(ppw, better_height);
-      const real e2 = std::max(std::abs(k2 - 1),
-                               worst_resolved_kelvin_wave(ppw, better_height, resolved_cells_per_wave).worst_relative_error);
-      const real e = std::max(std::isnan(k) ? 1.0 : std::abs(k - 1), oblique.worst_relative_error);
-      if (e2 < e)
+      const real better = kelvin_dispersion(ppw, better_height).worst();
+      if (better < now.worst())
         text += fmt::format("; {:g} spacings keep them within {:.2f} % (steady.free_surface.source_height_spacings: "
                             "{:g}, with max_cell_width_spacings: 2 for the outer cells)",
-                            better_height, 100 * e2, better_height);
+                            better_height, 100 * better, better_height);
     }
     findings.push_back(std::move(text));
   }

@@ -106,7 +106,7 @@ std::vector<Influence> flow_from(const SurfaceInfluence& influence, const DenseV
 /// Influence blocks the assembly keeps for the new surface flow: the three gradient blocks,
 /// and for a nonlinear iteration, whose next step linearises about this flow, the six
 /// Hessian blocks as well.
-int kept_influence_blocks(bool nonlinear) { return nonlinear ? 9 : 3; }
+int kept_influence_blocks(bool keep_hessian) { return keep_hessian ? 9 : 3; }
 
 /// The system matrix, transposed (factor it with DenseLu::Given::transpose): rows of A the
 /// hull points (d/dn = 0), then the free-surface points (the linearised condition); columns
@@ -117,7 +117,7 @@ DenseMatrix assemble_steady_system_transposed(const PanelSources& hull, const Po
                                    const std::vector<Vec3>& hull_normals,
                                    const std::vector<Vec3>& surface_points,
                                    const std::vector<LinearisedFreeSurfaceCondition>& conditions,
-                                   SurfaceInfluence& influence, int blocks_kept) {
+                                   SurfaceInfluence& influence, bool keep_hessian) {
   const Index nh = hull.size(), nf = surface.size();
   DenseMatrix at(nh + nf, nh + nf);
   // Written once and large: transparent huge pages spare most of the first-touch faults
@@ -125,14 +125,13 @@ DenseMatrix assemble_steady_system_transposed(const PanelSources& hull, const Po
   detail::advise_huge_pages(at);
   for (int k = 0; k < 9; ++k) {
     DenseMatrix& m = influence[size_t(k)];
-    if (k >= blocks_kept) {
+    if (k >= kept_influence_blocks(keep_hessian)) {
       m.resize(0, 0);
       continue;
     }
     m.resize(nh + nf, nf);
     detail::advise_huge_pages(m);
   }
-  const bool keep_hessian = blocks_kept > 3;
   const std::vector<Index> self = own_source_indices(nh);
   AssemblyOptions options;
   options.self_source = self;
@@ -312,7 +311,7 @@ SteadySolution solve_steady(const SteadyProblem& problem, const SteadyOptions& o
     t = Clock::now();
     SurfaceInfluence influence;
     DenseMatrix at = assemble_steady_system_transposed(hull, surface, hull_points, hull_normals, points,
-                                                       conditions, influence, kept_influence_blocks(nonlinear));
+                                                       conditions, influence, nonlinear);
     DenseVector rhs(at.rows());
     for (Index i = 0; i < hull.size(); ++i) rhs[i] = U * hull_normals[size_t(i)].x();
     for (Index i = 0; i < surface.size(); ++i) rhs[hull.size() + i] = conditions[size_t(i)].rhs;

@@ -753,17 +753,20 @@ void grid_convergence_sweep(std::vector<Row>& rows, std::vector<std::string>& su
   }
 }
 
+/// The grid study's classic Wigley (L/B 10, B/T 1.6, Fn 0.30) with a level's hull panels;
+/// `holder` keeps each level's case alive for its solve.
+std::function<SteadyProblem(const GridLevel&)> wigley_fn030_at(std::unique_ptr<WigleyCase>& holder) {
+  return [&holder](const GridLevel& l) {
+    holder = std::make_unique<WigleyCase>(classic_wigley(10, 1.6, 0.30, l.length_panels, l.girth_panels));
+    return holder->problem;
+  };
+}
+
 std::vector<std::string> run_grid_convergence(const Plan& plan, const fs::path& folder) {
   std::vector<Row> rows;
   std::vector<std::string> summary;
-  // Each level keeps its WigleyCase alive for the solve through this holder.
   std::unique_ptr<WigleyCase> wigley;
-  grid_convergence_sweep(rows, summary, "wigley_fn030", plan.wigley_levels,
-                         [&](const GridLevel& l) {
-                           wigley = std::make_unique<WigleyCase>(
-                               classic_wigley(10, 1.6, 0.30, l.length_panels, l.girth_panels));
-                           return wigley->problem;
-                         },
+  grid_convergence_sweep(rows, summary, "wigley_fn030", plan.wigley_levels, wigley_fn030_at(wigley),
                          SteadyOptions{}, plan.grid_convergence_grid);
   const S175Case s175 = load_s175();
   grid_convergence_sweep(rows, summary, "s175_fn0275", plan.s175_levels,
@@ -798,13 +801,8 @@ std::vector<std::string> run_wigley_trim_split(const Plan& plan, const fs::path&
   std::vector<std::string> summary;
   std::unique_ptr<WigleyCase> wigley;
   for (const auto& [name, levels] : plan.wigley_trim_split)
-    grid_convergence_sweep(rows, summary, name, levels,
-                           [&](const GridLevel& l) {
-                             wigley = std::make_unique<WigleyCase>(
-                                 classic_wigley(10, 1.6, 0.30, l.length_panels, l.girth_panels));
-                             return wigley->problem;
-                           },
-                           SteadyOptions{}, plan.grid_convergence_grid);
+    grid_convergence_sweep(rows, summary, name, levels, wigley_fn030_at(wigley), SteadyOptions{},
+                           plan.grid_convergence_grid);
   write_csv(folder / "wigley_trim_split.csv",
             {"Seakeep steady validation: the classic Wigley of the grid-convergence study (L = 1 m, L/B = 10, "
              "B/T = 1.6, Fn 0.30, nonlinear, free sinkage and trim, the same problem and options) with one "
