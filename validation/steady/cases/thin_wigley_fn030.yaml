@@ -5,7 +5,9 @@
 #       (about 12 s, 2 GB); Michell's Cw is 6.556e-5 (tests/support/michell_integral.hpp).
 # One-key variations that docs/validation.md quotes:
 #   steady.free_surface.max_cell_width_spacings: 2 (or 3)
-#   steady.free_surface side_lengths / behind_lengths / ahead_lengths
+#   steady.free_surface side_lengths / behind_lengths / ahead_lengths (with
+#     max_cell_width_spacings: 2, and at points_per_wavelength: 60: 0.6 / 0.75 / 0.3,
+#     0.8 / 1.0 / 0.5, 1.2 / 1.5 / 0.5; the last about 2.4 min, 14 GiB)
 #   steady.free_surface.source_height_spacings: 2
 #   steady.free_surface.points_per_wavelength: 130 or 180 (180: about 1 min, 7.4 GiB), alone or with
 #     source_height_spacings: 2 and max_cell_width_spacings: 2 or 3 (130 cells, capped at 2:
