@@ -8,7 +8,11 @@
 #   - the runs' outputs into build/validation-seakeeping/wigley3_journee_fn0{20,30}/,
 #     tables into validation/results/seakeeping/wigley3_*.csv, figures into
 #     docs/figures/seakeeping_wigley3_*.png (matplotlib from Debian's /usr/bin/python3).
-# Running time: about 1.5 min once built (Fn 0.3 run 21 s, Fn 0.2 run 38 s).
+# Then the zero-frequency limit of the full variant against the steady solver's derivative
+# on three grids of the Wigley III and of the S-175 (validation/seakeeping/stiffness_validation.cpp,
+# docs/validation.md sec. 5.3b): its table printed, validation/results/seakeeping/quasi_steady_stiffness.csv.
+# Running time: about 6 min once built (Fn 0.3 run 21 s, Fn 0.2 run 38 s, the zero-frequency
+# limit 4.3 min).
 #
 # Usage: scripts/validate-seakeeping.sh
 set -euo pipefail
@@ -55,3 +59,6 @@ mkdir -p "$runs"
 
 /usr/bin/python3 validation/seakeeping/compare_wigley3.py \
   "$runs/wigley3_journee_fn020" "$runs/wigley3_journee_fn030"
+
+cmake --build build -j"$(nproc)" --target stiffness_validation
+./build/validation/stiffness_validation validation/results/seakeeping

@@ -1,0 +1,106 @@
+// The zero-frequency limit of the full variant against the steady solver's derivative, on
+// three grids of Journee's Wigley III (Fn 0.3) and three of the S-175 (Fn 0.275):
+// docs/validation.md sec. 5.3b. tests/support/quasi_steady_stiffness.hpp says how each
+// side is computed; tests/quasi_steady_stiffness_test.cpp asserts the coarsest Wigley grid.
+//
+// Usage: stiffness_validation [OUTPUT_FOLDER]
+// Prints a markdown table of the speed effects (each side's stiffness minus the restoring
+// with the gravity part of a_g alone) and writes OUTPUT_FOLDER/quasi_steady_stiffness.csv
+// (every entry of both sides). About 5 min.
+#include <fmt/format.h>
+
+#include <exception>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "geometry/equilibrium.hpp"
+#include "io/atomic_file.hpp"
+#include "io/case_file.hpp"
+#include "io/case_model.hpp"
+#include "support/quasi_steady_stiffness.hpp"
+
+namespace fs = std::filesystem;
+using namespace seakeep;
+
+namespace {
+
+struct Level {
+  const char* label;
+  const char* example;
+  int length_panels, girth_panels;
+  real points_per_wavelength;
+};
+
+const char* row_names[] = {"surge force", "heave force", "pitch moment"};
+const char* column_names[] = {"heave", "pitch"};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc > 2) {
+    std::cerr << "usage: stiffness_validation [OUTPUT_FOLDER]\n";
+    return 2;
+  }
+  const fs::path out = argc == 2 ? fs::path(argv[1]) : fs::path();
+  const std::vector<Level> levels = {
+      {"Wigley III", "examples/wigley3_journee.yaml", 30, 8, 12},
+      {"Wigley III", "examples/wigley3_journee.yaml", 45, 12, 17},
+      {"Wigley III", "examples/wigley3_journee.yaml", 60, 16, 24},
+      {"S-175", "examples/s175.yaml", 25, 13, 10},
+      {"S-175", "examples/s175.yaml", 35, 18, 15},
+      {"S-175", "examples/s175.yaml", 49, 25, 21},
+  };
+  std::string csv =
+      "# The zero-frequency limit of the full variant against the steady solver's derivative (docs/validation.md\n"
+      "# sec. 5.3b), written by validation/seakeeping/stiffness_validation.cpp. Rows: force or moment (N, N m about\n"
+      "# the earth origin); per_unit: heave u3 (m, up) or pitch u5 (rad, bow down); steady: central differences of\n"
+      "# held nonlinear solves; linear: radiation at omega_e -> 0 plus restoring; gravity_part: the restoring with\n"
+      "# the gravity part of a_g alone; speed_effect_error = (linear - steady) / (steady - gravity_part).\n"
+      "hull,length_panels,girth_panels,cells_per_kelvin_wavelength,hull_panels_half,surface_cells_half,row,per_unit,"
+      "steady,linear,radiation,gravity_part,speed_effect_error\n";
+  std::cout << "| hull | hull panels / cells per λ | K33 speed effect, steady / linear | K55 | K35 (heave per pitch) "
+               "| K53 (pitch per heave) |\n|---|---|---|---|---|---|\n";
+  try {
+    for (const Level& level : levels) {
+      CaseFile spec = read_case_file(fs::path(SEAKEEP_SOURCE_DIR) / level.example);
+      spec.hull_mesh.length_panels = level.length_panels;
+      spec.hull_mesh.girth_panels = level.girth_panels;
+      const CaseModel model = build_case_model(spec);
+      const SteadyProblem problem = steady_problem_for(model, floating_position_at_rest(model));
+      SteadyOptions options;
+      options.grid.points_per_wavelength = level.points_per_wavelength;
+      options.tolerance = 1e-6;
+      options.max_iterations = 40;
+      std::cerr << fmt::format("{}, {} x {} panels, {} cells per wavelength ...\n", level.label, level.length_panels,
+                               level.girth_panels, level.points_per_wavelength);
+      const testing::QuasiSteadyStiffness k = testing::quasi_steady_stiffness(problem, model.mass, options);
+      const std::string grid = fmt::format("{} x {} / {}", level.length_panels, level.girth_panels, level.points_per_wavelength);
+      if (!k.failure.empty()) {
+        std::cout << fmt::format("| {} | {} | a steady solve {} | | | |\n", level.label, grid, k.failure);
+        continue;
+      }
+      auto cell = [&](int r, int c) {
+        return fmt::format("{:.4g} / {:.4g} ({:+.1f} %)", k.steady(r, c) - k.gravity(r, c), k.linear(r, c) - k.gravity(r, c),
+                           100 * k.speed_effect_error(r, c));
+      };
+      std::cout << fmt::format("| {} | {} | {} | {} | {} | {} |\n", level.label, grid, cell(1, 0), cell(2, 1), cell(1, 1),
+                               cell(2, 0));
+      for (int c = 0; c < 2; ++c)
+        for (int r = 0; r < 3; ++r)
+          csv += fmt::format("{},{},{},{},{},{},{},{},{:.10e},{:.10e},{:.10e},{:.10e},{:.6e}\n", level.label,
+                             level.length_panels, level.girth_panels, level.points_per_wavelength, k.hull_panels,
+                             k.surface_cells, row_names[r], column_names[c], k.steady(r, c), k.linear(r, c),
+                             k.radiation(r, c), k.gravity(r, c), k.speed_effect_error(r, c));
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "stiffness_validation: " << e.what() << '\n';
+    return 1;
+  }
+  if (!out.empty()) {
+    fs::create_directories(out);
+    write_file_atomically(out / "quasi_steady_stiffness.csv", [&](std::ostream& o) { o << csv; });
+  }
+  return 0;
+}
