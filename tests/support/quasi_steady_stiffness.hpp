@@ -100,10 +100,9 @@ inline StiffnessBlock block_of(const Mat6& k, real origin_depth_m) {
 }  // namespace detail
 
 /// Both sides for one ship and grid. `options` the steady options (grid, tolerance); the
-/// steps are 1e-3 Lpp in sinkage and 1e-3 rad in trim (halving or doubling them moves the
-/// differences by under 1 % on the Wigley III).
+/// steps are `step` Lpp in sinkage and `step` rad in trim.
 inline QuasiSteadyStiffness quasi_steady_stiffness(const SteadyProblem& problem, const MassProperties& body,
-                                                   const SteadyOptions& options) {
+                                                   const SteadyOptions& options, real step = 1e-3) {
   using namespace detail;
   QuasiSteadyStiffness out;
   const SteadySolution equilibrium = solve_steady(problem, options);
@@ -131,7 +130,7 @@ inline QuasiSteadyStiffness quasi_steady_stiffness(const SteadyProblem& problem,
   const Mat6 linear = radiation + restoring;
   out.surge_column << linear(heave, surge), linear(pitch, surge);
 
-  const real d_sinkage = 1e-3 * problem.length_m, d_trim = 1e-3;
+  const real d_sinkage = step * problem.length_m, d_trim = step;
   auto held = [&](real ds, real dt) {
     Attitude a = at;
     a.sinkage_m += ds;

@@ -3,10 +3,11 @@
 // docs/validation.md sec. 5.3b. tests/support/quasi_steady_stiffness.hpp says how each
 // side is computed; tests/quasi_steady_stiffness_test.cpp asserts the coarsest Wigley grid.
 //
-// Usage: stiffness_validation [OUTPUT_FOLDER]
+// Usage: stiffness_validation [OUTPUT_FOLDER] [STEP]
 // Prints a markdown table of the speed effects (each side's stiffness minus the restoring
 // with the gravity part of a_g alone) and writes OUTPUT_FOLDER/quasi_steady_stiffness.csv
-// (every entry of both sides). About 5 min.
+// (every entry of both sides). STEP: the steady side's steps, in Lpp of sinkage and in rad
+// of trim (default 1e-3). About 4.5 min.
 #include <fmt/format.h>
 
 #include <exception>
@@ -39,11 +40,12 @@ const char* column_names[] = {"heave", "pitch"};
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc > 2) {
-    std::cerr << "usage: stiffness_validation [OUTPUT_FOLDER]\n";
+  if (argc > 3) {
+    std::cerr << "usage: stiffness_validation [OUTPUT_FOLDER] [STEP]\n";
     return 2;
   }
-  const fs::path out = argc == 2 ? fs::path(argv[1]) : fs::path();
+  const fs::path out = argc >= 2 ? fs::path(argv[1]) : fs::path();
+  const real step = argc == 3 ? std::stod(argv[2]) : 1e-3;
   const std::vector<Level> levels = {
       {"Wigley III", "examples/wigley3_journee.yaml", 30, 8, 12},
       {"Wigley III", "examples/wigley3_journee.yaml", 45, 12, 17},
@@ -75,7 +77,7 @@ int main(int argc, char** argv) {
       options.max_iterations = 40;
       std::cerr << fmt::format("{}, {} x {} panels, {} cells per wavelength ...\n", level.label, level.length_panels,
                                level.girth_panels, level.points_per_wavelength);
-      const testing::QuasiSteadyStiffness k = testing::quasi_steady_stiffness(problem, model.mass, options);
+      const testing::QuasiSteadyStiffness k = testing::quasi_steady_stiffness(problem, model.mass, options, step);
       const std::string grid = fmt::format("{} x {} / {}", level.length_panels, level.girth_panels, level.points_per_wavelength);
       if (!k.failure.empty()) {
         std::cout << fmt::format("| {} | {} | a steady solve {} | | | |\n", level.label, grid, k.failure);
