@@ -33,5 +33,36 @@ TEST(S175Steady, NonlinearIterationConvergesWithinTenSteps) {
   EXPECT_GT(s.dynamic_sinkage_m(), 0.0);
 }
 
+// Held at the free-floating solution's own sinkage and trim, the ship must feel the same
+// steady force: the same equations on the same grid. The S-175's waterline ends move with
+// the attitude (its counter), so this fails if holding the ship also moves the
+// free-surface grid's stations, which are laid out from the static floating position:
+// the pitch moment was then 6.5e6 N m off on the example's grid (1.5e-4 W Lpp), and the
+// held solves of the zero-frequency check (support/quasi_steady_stiffness.hpp) diverged
+// on the fine grid.
+TEST(S175Steady, HeldAtItsOwnAttitudeTheFreeFloatingSolutionIsReproduced) {
+  const testing::LoadedCase s175 = testing::load_case("examples/s175.yaml", 25, 13);
+  const SteadyProblem& p = s175.problem;
+  SteadyOptions options;
+  options.grid.points_per_wavelength = 10;
+  options.tolerance = 1e-6;
+  options.max_iterations = 40;
+  const SteadySolution free = solve_steady(p, options);
+  ASSERT_TRUE(free.converged) << free.message;
+  options.free_attitude = false;
+  options.held_attitude = free.attitude;
+  const SteadySolution held = solve_steady(p, options);
+  ASSERT_TRUE(held.converged) << held.message;
+  EXPECT_EQ(held.dynamic_sinkage_m(), free.dynamic_sinkage_m());
+  EXPECT_EQ(held.dynamic_trim_rad(), free.dynamic_trim_rad());
+  const real scale = p.mass_kg * p.g * p.length_m;
+  const real moment = std::abs(held.pitch_moment_N_m - free.pitch_moment_N_m) / scale;
+  const real force = std::abs(held.pressure_force_N.z() - free.pressure_force_N.z()) / (p.mass_kg * p.g);
+  std::cout << "S-175 held at its free-floating attitude: pitch moment differs by " << moment
+            << " of W Lpp, vertical force by " << force << " of W\n";
+  EXPECT_LT(moment, 1e-6);
+  EXPECT_LT(force, 1e-6);
+}
+
 }  // namespace
 }  // namespace seakeep

@@ -270,7 +270,7 @@ SteadySolution solve_steady(const SteadyProblem& problem, const SteadyOptions& o
   }
 
   std::vector<real> zeta(size_t(grid.size()), 0.0);
-  Attitude attitude = problem.static_attitude;
+  Attitude attitude = !free_attitude && options.held_attitude ? *options.held_attitude : problem.static_attitude;
   std::optional<SteadyFlow> flow;
   real linear_max = 0;
   const real z_step = 0.02 * grid.spacing_m();

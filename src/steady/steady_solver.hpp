@@ -23,6 +23,11 @@ struct SteadyOptions {
   /// false: sinkage and trim held at the static floating position (the paper's "trim and
   /// sinkage suppressed"). The linear mode always holds them.
   bool free_attitude = true;
+  /// With free_attitude false (or the linear mode): hold the ship at this attitude instead
+  /// of the static one, as a captive model at a given sinkage and trim. The free-surface
+  /// grid is still laid out from the static floating position, and sinkage and trim are
+  /// still reported from it, so that nearby attitudes are solved on the same stations.
+  std::optional<Attitude> held_attitude;
   int max_iterations = 10;
   /// Converged when the change of the elevation, and the change of sinkage and of trim
   /// times Lpp/2, are all below tolerance * the linear solution's maximum elevation.

@@ -45,6 +45,7 @@ struct QuasiSteadyStiffness {
   Vec2 surge_column = Vec2::Zero();
   Index hull_panels = 0, surface_cells = 0;  ///< on the half
   real sinkage_m = 0, trim_rad = 0;          ///< dynamic, of the equilibrium
+  real origin_depth_m = 0;                   ///< of the body origin below the earth origin, at the equilibrium
   std::string failure;                       ///< why a steady solve did not converge ("" if all did)
 
   /// (linear - steady) / (steady - gravity): the error of the linear model's speed effect.
@@ -58,12 +59,14 @@ namespace detail {
 constexpr int surge = 0, heave = 2, pitch = 4;
 
 /// The force (x, z) and pitch moment about the earth origin on the ship held at `attitude`.
-inline Eigen::Vector3d held_steady_load(const SteadyProblem& base, const SteadyOptions& base_options,
+inline Eigen::Vector3d held_steady_load(const SteadyProblem& problem, const SteadyOptions& base_options,
                                         const MassProperties& body, const Attitude& attitude, std::string& failure) {
-  SteadyProblem problem = base;
-  problem.static_attitude = attitude;
+  // Held at `attitude` with the free-surface grid's stations still laid out from the
+  // static floating position: moving them with the attitude (where the waterline's ends
+  // move, as at the S-175's counter) would put a change of grid into the difference.
   SteadyOptions options = base_options;
   options.free_attitude = false;
+  options.held_attitude = attitude;
   const SteadySolution s = solve_steady(problem, options);
   if (!s.converged && failure.empty()) failure = "held at a perturbed attitude: " + s.message;
   const real weight = problem.mass_kg * problem.g;
@@ -110,6 +113,7 @@ inline QuasiSteadyStiffness quasi_steady_stiffness(const SteadyProblem& problem,
   const Attitude at = equilibrium.attitude;
   out.sinkage_m = equilibrium.dynamic_sinkage_m();
   out.trim_rad = equilibrium.dynamic_trim_rad();
+  out.origin_depth_m = at.sinkage_m;
 
   const UnsteadyDomain domain = steady_domain(equilibrium);
   out.hull_panels = domain.hull.panel_count();

@@ -4,15 +4,19 @@
 // side is computed; tests/quasi_steady_stiffness_test.cpp asserts the coarsest Wigley grid.
 //
 // Usage: stiffness_validation [OUTPUT_FOLDER] [STEP]
+//        stiffness_validation --scan-trim
 // Prints a markdown table of the speed effects (each side's stiffness minus the restoring
 // with the gravity part of a_g alone) and writes OUTPUT_FOLDER/quasi_steady_stiffness.csv
 // (every entry of both sides). STEP: the steady side's steps, in Lpp of sinkage and in rad
-// of trim (default 1e-3). About 4.5 min.
+// of trim (default 1e-3). About 6 min. --scan-trim: the S-175's medium level held at its
+// equilibrium trim plus -4 ... 4 steps of 2.5e-4 rad, the pitch moment and its change per
+// step (1 min).
 #include <fmt/format.h>
 
 #include <exception>
 #include <filesystem>
 #include <iostream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -37,11 +41,66 @@ struct Level {
 const char* row_names[] = {"surge force", "heave force", "pitch moment"};
 const char* column_names[] = {"heave", "pitch"};
 
+SteadyProblem problem_at(const Level& level, CaseModel& model) {
+  CaseFile spec = read_case_file(fs::path(SEAKEEP_SOURCE_DIR) / level.example);
+  spec.hull_mesh.length_panels = level.length_panels;
+  spec.hull_mesh.girth_panels = level.girth_panels;
+  model = build_case_model(spec);
+  return steady_problem_for(model, floating_position_at_rest(model));
+}
+
+SteadyOptions options_at(const Level& level) {
+  SteadyOptions options;
+  options.grid.points_per_wavelength = level.points_per_wavelength;
+  options.tolerance = 1e-6;
+  options.max_iterations = 40;
+  return options;
+}
+
+/// How smooth the steady side's pitch moment is in trim: the held ship at the
+/// equilibrium's trim plus k steps, k = -4 ... 4.
+int scan_trim(const Level& level) {
+  CaseModel model;
+  const SteadyProblem problem = problem_at(level, model);
+  const SteadyOptions options = options_at(level);
+  const SteadySolution equilibrium = solve_steady(problem, options);
+  if (!equilibrium.converged) throw std::runtime_error("equilibrium: " + equilibrium.message);
+  constexpr real step = 2.5e-4;
+  const real weight = problem.mass_kg * problem.g;
+  const real own_moment = equilibrium.pitch_moment_N_m + weight * equilibrium.attitude.to_earth(model.mass.centre_of_gravity_m).x();
+  std::cout << fmt::format("{}, {} x {} panels, {} cells per wavelength, held at trim {:.4e} rad + k {} rad "
+                           "(the free-floating solution's own moment {:.4e} N m, heave force {:.4e} N)\n",
+                           level.label, level.length_panels, level.girth_panels, level.points_per_wavelength,
+                           equilibrium.attitude.trim_rad, step, own_moment, equilibrium.pressure_force_N.z() - weight);
+  real last = 0;
+  for (int k = -4; k <= 4; ++k) {
+    Attitude at = equilibrium.attitude;
+    at.trim_rad += k * step;
+    std::string failure;
+    const real moment = testing::detail::held_steady_load(problem, options, model.mass, at, failure)(2);
+    if (!failure.empty()) throw std::runtime_error(failure);
+    std::cout << fmt::format("  k {:+d}: pitch moment {:.6e} N m", k, moment);
+    if (k > -4) std::cout << fmt::format(", change {:+.4e}", moment - last);
+    std::cout << '\n';
+    last = moment;
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc >= 2 && std::string(argv[1]) == "--scan-trim") {
+    try {
+      if (argc == 3 && std::string(argv[2]) == "wigley") return scan_trim({"Wigley III", "examples/wigley3_journee.yaml", 30, 8, 12});
+      return scan_trim({"S-175", "examples/s175.yaml", 35, 18, 15});
+    } catch (const std::exception& e) {
+      std::cerr << "stiffness_validation: " << e.what() << '\n';
+      return 1;
+    }
+  }
   if (argc > 3) {
-    std::cerr << "usage: stiffness_validation [OUTPUT_FOLDER] [STEP]\n";
+    std::cerr << "usage: stiffness_validation [OUTPUT_FOLDER] [STEP] | --scan-trim\n";
     return 2;
   }
   const fs::path out = argc >= 2 ? fs::path(argv[1]) : fs::path();
@@ -66,15 +125,9 @@ int main(int argc, char** argv) {
                "| K53 (pitch per heave) |\n|---|---|---|---|---|---|\n";
   try {
     for (const Level& level : levels) {
-      CaseFile spec = read_case_file(fs::path(SEAKEEP_SOURCE_DIR) / level.example);
-      spec.hull_mesh.length_panels = level.length_panels;
-      spec.hull_mesh.girth_panels = level.girth_panels;
-      const CaseModel model = build_case_model(spec);
-      const SteadyProblem problem = steady_problem_for(model, floating_position_at_rest(model));
-      SteadyOptions options;
-      options.grid.points_per_wavelength = level.points_per_wavelength;
-      options.tolerance = 1e-6;
-      options.max_iterations = 40;
+      CaseModel model;
+      const SteadyProblem problem = problem_at(level, model);
+      const SteadyOptions options = options_at(level);
       std::cerr << fmt::format("{}, {} x {} panels, {} cells per wavelength ...\n", level.label, level.length_panels,
                                level.girth_panels, level.points_per_wavelength);
       const testing::QuasiSteadyStiffness k = testing::quasi_steady_stiffness(problem, model.mass, options, step);
@@ -83,6 +136,9 @@ int main(int argc, char** argv) {
         std::cout << fmt::format("| {} | {} | a steady solve {} | | | |\n", level.label, grid, k.failure);
         continue;
       }
+      std::cerr << fmt::format("  the linear model per unit surge (zero exactly): heave force {:.4e} N/m, pitch moment {:.4e} N m/m; "
+                               "body origin {:.4f} m below the earth origin\n",
+                               k.surge_column(0), k.surge_column(1), k.origin_depth_m);
       auto cell = [&](int r, int c) {
         return fmt::format("{:.4g} / {:.4g} ({:+.1f} %)", k.steady(r, c) - k.gravity(r, c), k.linear(r, c) - k.gravity(r, c),
                            100 * k.speed_effect_error(r, c));
