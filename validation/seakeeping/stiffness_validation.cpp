@@ -4,18 +4,25 @@
 // side is computed; tests/quasi_steady_stiffness_test.cpp asserts the coarsest Wigley grid.
 //
 // Usage: stiffness_validation [OUTPUT_FOLDER] [STEP]
-//        stiffness_validation --scan-trim
+//        stiffness_validation --scan-trim [wigley]
+//        stiffness_validation --translation
 // Prints a markdown table of the speed effects (each side's stiffness minus the restoring
 // with the gravity part of a_g alone) and writes OUTPUT_FOLDER/quasi_steady_stiffness.csv
 // (every entry of both sides). STEP: the steady side's steps, in Lpp of sinkage and in rad
 // of trim (default 1e-3). About 6 min. --scan-trim: the S-175's medium level held at its
 // equilibrium trim plus -4 ... 4 steps of 2.5e-4 rad, the pitch moment and its change per
-// step (1 min).
+// step (1 min; `wigley`: the coarsest Wigley III level). --translation: how far the
+// zero-frequency surge problem is from the steady flow moved along x, its exact solution
+// phi_1 = -d phi / dx, on the coarsest Wigley III and the medium S-175 (1 min): the
+// free-surface condition applied to -d Phi / dx, and the surge pressure
+// -rho V . grad phi_1 + s . grad p0 (zero for the exact solution) in ten bands along the hull.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <exception>
 #include <filesystem>
 #include <iostream>
+#include <numeric>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -87,9 +94,89 @@ int scan_trim(const Level& level) {
   return 0;
 }
 
+/// The zero-frequency surge problem against its exact solution, the steady flow moved
+/// along x: phi_1 = -d Phi / dx (up to a constant), for which the pressure
+/// -rho V . grad phi_1 - rho a_g,x on the hull vanishes (method.md sec. 4.6).
+int translation(const Level& level) {
+  CaseModel model;
+  const SteadyProblem problem = problem_at(level, model);
+  const SteadySolution equilibrium = solve_steady(problem, options_at(level));
+  if (!equilibrium.converged) throw std::runtime_error("equilibrium: " + equilibrium.message);
+  const UnsteadyDomain domain = steady_domain(equilibrium);
+  std::cout << fmt::format("{}, {} x {} panels, {} cells per wavelength (Kelvin wavelength {:.3g} m):\n", level.label,
+                           level.length_panels, level.girth_panels, level.points_per_wavelength,
+                           kelvin_wavelength(problem.speed_m_s, problem.g));
+
+  // The free-surface condition at omega_e = 0 (method.md sec. 4.3) applied to -d Phi / dx,
+  // with the third derivatives of the steady flow; each term's size for the scale.
+  const std::vector<Influence> third = equilibrium.flow->evaluate(domain.surface_points, {false, true, true, true});
+  real residual_sum = 0, scale_sum = 0;
+  int above = 0;
+  for (size_t i = 0; i < domain.surface_points.size(); ++i) {
+    const FreeSurfaceBaseFlow& b = domain.surface_flow[i];
+    const Vec3 gradient = -b.hessian.row(0).transpose();
+    Mat3 hessian;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) hessian(r, c) = -third[i].third[size_t(third_index(0, r, c))];
+    const Vec3 a = b.hessian * b.velocity;
+    const real second = b.velocity.dot(hessian * b.velocity);
+    const real residual = second + (2 * a + Vec3(0, 0, problem.g) + b.b * b.velocity).dot(gradient);
+    const real scale = std::abs(second) + std::abs(2 * a.dot(gradient)) + std::abs(problem.g * gradient.z()) +
+                       std::abs(b.b * b.velocity.dot(gradient));
+    residual_sum += std::abs(residual);
+    scale_sum += scale;
+    if (std::abs(residual) > 0.1 * scale) ++above;
+  }
+  std::cout << fmt::format("  free-surface condition on -d Phi/dx: sum of |residual| {:.3f} of the sum of its terms' sizes; "
+                           "{} of {} points above 10 %\n",
+                           residual_sum / scale_sum, above, domain.surface_points.size());
+
+  WaveLoadSolver solver(domain, false, Vec3::Zero());
+  const real omega = 1e-3 * std::sqrt(problem.g / problem.length_m);
+  const WaveLoads loads = solver.solve(IncidentWave{omega, M_PI, problem.g}, true);
+  const Index n = domain.hull.panel_count();
+  real x_min = 1e300, x_max = -1e300;
+  for (const Vec3& c : domain.hull.centroids()) {
+    x_min = std::min(x_min, c.x());
+    x_max = std::max(x_max, c.x());
+  }
+  constexpr int bands = 10;
+  std::vector<real> force(bands, 0), size(bands, 0);
+  real absolute = 0, reference = 0;
+  for (Index i = 0; i < n; ++i) {
+    const Vec3& c = domain.hull.centroids()[size_t(i)];
+    const real area = domain.hull.areas()[size_t(i)], nz = domain.hull.normals()[size_t(i)].z();
+    const real steady_part = problem.rho * steady_acceleration_minus_gravity(domain.hull_flow[size_t(i)], problem.g).x();
+    const real p1 = loads.hull_pressure(i, 0).real() - steady_part;
+    const int band = std::min(bands - 1, int(bands * (c.x() - x_min) / (x_max - x_min)));
+    // Both sides: the vertical force -int p n_z dS per unit surge.
+    force[size_t(band)] -= 2 * p1 * nz * area;
+    size[size_t(band)] += 2 * std::abs(steady_part * nz) * area;
+    absolute += std::abs(p1) * area;
+    reference += std::abs(steady_part) * area;
+  }
+  std::cout << fmt::format("  surge pressure (zero exactly): int |p1| dS {:.3f} of int |rho a_g,x| dS; heave force per unit surge "
+                           "{:.4e} N/m, by band from stern to bow ({:.3g} m each):\n",
+                           absolute / reference, std::accumulate(force.begin(), force.end(), 0.0), (x_max - x_min) / bands);
+  for (int b = 0; b < bands; ++b)
+    std::cout << fmt::format("    x {:8.3g} to {:8.3g} m: {:+.3e} N/m (int |rho a_g,x n_z| dS {:.3e})\n",
+                             x_min + b * (x_max - x_min) / bands, x_min + (b + 1) * (x_max - x_min) / bands,
+                             force[size_t(b)], size[size_t(b)]);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc == 2 && std::string(argv[1]) == "--translation") {
+    try {
+      translation({"Wigley III", "examples/wigley3_journee.yaml", 30, 8, 12});
+      return translation({"S-175", "examples/s175.yaml", 35, 18, 15});
+    } catch (const std::exception& e) {
+      std::cerr << "stiffness_validation: " << e.what() << '\n';
+      return 1;
+    }
+  }
   if (argc >= 2 && std::string(argv[1]) == "--scan-trim") {
     try {
       if (argc == 3 && std::string(argv[2]) == "wigley") return scan_trim({"Wigley III", "examples/wigley3_journee.yaml", 30, 8, 12});
@@ -100,7 +187,7 @@ int main(int argc, char** argv) {
     }
   }
   if (argc > 3) {
-    std::cerr << "usage: stiffness_validation [OUTPUT_FOLDER] [STEP] | --scan-trim\n";
+    std::cerr << "usage: stiffness_validation [OUTPUT_FOLDER] [STEP] | --scan-trim [wigley] | --translation\n";
     return 2;
   }
   const fs::path out = argc >= 2 ? fs::path(argv[1]) : fs::path();
