@@ -140,8 +140,24 @@ int translation(const Level& level) {
     x_min = std::min(x_min, c.x());
     x_max = std::max(x_max, c.x());
   }
+  // How well the hull's a_x itself is known: the fitted surface Hessian the run uses
+  // (steady_domain) against the sources' Hessian a quarter of a panel's size off the panel.
+  std::vector<Vec3> off_surface;
+  for (Index i = 0; i < n; ++i)
+    off_surface.push_back(domain.hull.centroids()[size_t(i)] +
+                          0.25 * std::sqrt(domain.hull.areas()[size_t(i)]) * domain.hull.normals()[size_t(i)]);
+  const std::vector<Influence> off = equilibrium.flow->evaluate(off_surface, {false, true, true, false});
+  real fit_off = 0, fit_size = 0;
+  for (Index i = 0; i < n; ++i) {
+    const HullBaseFlow& b = domain.hull_flow[size_t(i)];
+    const real fitted = (b.hessian * b.velocity).x(), sources = (off[size_t(i)].hessian * b.velocity).x();
+    fit_off += std::abs(fitted - sources) * domain.hull.areas()[size_t(i)];
+    fit_size += std::abs(fitted) * domain.hull.areas()[size_t(i)];
+  }
+  std::cout << fmt::format("  a_x on the hull, fitted against the sources' a quarter panel off: int |difference| dS {:.3f} of int |a_x| dS\n",
+                           fit_off / fit_size);
   constexpr int bands = 10;
-  std::vector<real> force(bands, 0), size(bands, 0);
+  std::vector<real> force(bands, 0), size(bands, 0), uncertainty(bands, 0);
   real absolute = 0, reference = 0;
   for (Index i = 0; i < n; ++i) {
     const Vec3& c = domain.hull.centroids()[size_t(i)];
@@ -151,6 +167,8 @@ int translation(const Level& level) {
     const int band = std::min(bands - 1, int(bands * (c.x() - x_min) / (x_max - x_min)));
     // Both sides: the vertical force -int p n_z dS per unit surge.
     force[size_t(band)] -= 2 * p1 * nz * area;
+    const real sources_part = problem.rho * (off[size_t(i)].hessian * domain.hull_flow[size_t(i)].velocity).x();
+    uncertainty[size_t(band)] -= 2 * (steady_part - sources_part) * nz * area;
     size[size_t(band)] += 2 * std::abs(steady_part * nz) * area;
     absolute += std::abs(p1) * area;
     reference += std::abs(steady_part) * area;
@@ -159,9 +177,10 @@ int translation(const Level& level) {
                            "{:.4e} N/m, by band from stern to bow ({:.3g} m each):\n",
                            absolute / reference, std::accumulate(force.begin(), force.end(), 0.0), (x_max - x_min) / bands);
   for (int b = 0; b < bands; ++b)
-    std::cout << fmt::format("    x {:8.3g} to {:8.3g} m: {:+.3e} N/m (int |rho a_g,x n_z| dS {:.3e})\n",
+    std::cout << fmt::format("    x {:8.3g} to {:8.3g} m: {:+.3e} N/m (int |rho a_g,x n_z| dS {:.3e}; the same force of "
+                             "the fitted a_x less the sources' {:+.3e})\n",
                              x_min + b * (x_max - x_min) / bands, x_min + (b + 1) * (x_max - x_min) / bands,
-                             force[size_t(b)], size[size_t(b)]);
+                             force[size_t(b)], size[size_t(b)], uncertainty[size_t(b)]);
   return 0;
 }
 
