@@ -13,7 +13,7 @@
 // equilibrium trim plus -4 ... 4 steps of 2.5e-4 rad, the pitch moment and its change per
 // step (1 min; `wigley`: the coarsest Wigley III level). --translation: how far the
 // zero-frequency surge problem is from the steady flow moved along x, its exact solution
-// phi_1 = -d phi / dx, on the coarsest Wigley III and the medium S-175 (1 min): the
+// phi_1 = -d phi / dx, on the same six grids (1 min): the
 // free-surface condition applied to -d Phi / dx, and the surge pressure
 // -rho V . grad phi_1 + s . grad p0 (zero for the exact solution) in ten bands along the hull.
 #include <fmt/format.h>
@@ -46,6 +46,18 @@ struct Level {
 };
 
 const char* row_names[] = {"surge force", "heave force", "pitch moment"};
+
+/// The three grids of each hull, hull and free surface refined together.
+std::vector<Level> study_levels() {
+  return {
+      {"Wigley III", "examples/wigley3_journee.yaml", 30, 8, 12},
+      {"Wigley III", "examples/wigley3_journee.yaml", 45, 12, 17},
+      {"Wigley III", "examples/wigley3_journee.yaml", 60, 16, 24},
+      {"S-175", "examples/s175.yaml", 25, 13, 10},
+      {"S-175", "examples/s175.yaml", 35, 18, 15},
+      {"S-175", "examples/s175.yaml", 49, 25, 21},
+  };
+}
 const char* column_names[] = {"heave", "pitch"};
 
 SteadyProblem problem_at(const Level& level, CaseModel& model) {
@@ -189,8 +201,8 @@ int translation(const Level& level) {
 int main(int argc, char** argv) {
   if (argc == 2 && std::string(argv[1]) == "--translation") {
     try {
-      translation({"Wigley III", "examples/wigley3_journee.yaml", 30, 8, 12});
-      return translation({"S-175", "examples/s175.yaml", 35, 18, 15});
+      for (const Level& level : study_levels()) translation(level);
+      return 0;
     } catch (const std::exception& e) {
       std::cerr << "stiffness_validation: " << e.what() << '\n';
       return 1;
@@ -211,14 +223,7 @@ int main(int argc, char** argv) {
   }
   const fs::path out = argc >= 2 ? fs::path(argv[1]) : fs::path();
   const real step = argc == 3 ? std::stod(argv[2]) : 1e-3;
-  const std::vector<Level> levels = {
-      {"Wigley III", "examples/wigley3_journee.yaml", 30, 8, 12},
-      {"Wigley III", "examples/wigley3_journee.yaml", 45, 12, 17},
-      {"Wigley III", "examples/wigley3_journee.yaml", 60, 16, 24},
-      {"S-175", "examples/s175.yaml", 25, 13, 10},
-      {"S-175", "examples/s175.yaml", 35, 18, 15},
-      {"S-175", "examples/s175.yaml", 49, 25, 21},
-  };
+  const std::vector<Level> levels = study_levels();
   std::string csv =
       "# The zero-frequency limit of the full variant against the steady solver's derivative (docs/validation.md\n"
       "# sec. 5.3b), written by validation/seakeeping/stiffness_validation.cpp. Rows: force or moment (N, N m about\n"
