@@ -7,7 +7,7 @@
 // On the smooth ellipsoid 2:1:0.8 the discrete solution meets it and converges: 4.0, 2.5
 // and 1.7 % of a_x (integrated in absolute value) on 216, 600 and 1536 panels of the
 // quarter. On the double body of a classic Wigley hull (L/B 10, B/T 1.6) it misses by
-// about half, 0.53 and 0.51 on 30 x 8 and 60 x 16 panels (0.49 on 120 x 32): the flow
+// about half, 0.53 and 0.51 on 30 x 8 and 60 x 16 panels: the flow
 // about its sharp stem and stern edges is singular, and its Hessian (so m_1 and a_x)
 // converges nowhere near them. Only the ellipsoid is asserted; the Wigley's figure is
 // printed.
