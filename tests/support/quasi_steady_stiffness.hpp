@@ -102,14 +102,28 @@ inline StiffnessBlock block_of(const Mat6& k, real origin_depth_m) {
 
 }  // namespace detail
 
+/// The free-floating steady solution; throws if it does not converge.
+inline SteadySolution free_floating_equilibrium(const SteadyProblem& problem, const SteadyOptions& options) {
+  SteadySolution equilibrium = solve_steady(problem, options);
+  if (!equilibrium.converged) throw std::runtime_error("equilibrium: " + equilibrium.message);
+  return equilibrium;
+}
+
+/// The wave loads in head seas at omega_e sqrt(L/g) = 1e-3: the zero-frequency limit (the
+/// added-mass part of the radiation force is then 1e-6 of the rest).
+inline WaveLoads zero_frequency_loads(const UnsteadyDomain& domain, real length_m, bool keep_hull_pressure = false) {
+  WaveLoadSolver solver(domain, false, Vec3::Zero());
+  const real omega = 1e-3 * std::sqrt(domain.g / length_m);
+  return solver.solve(IncidentWave{omega, M_PI, domain.g}, keep_hull_pressure);
+}
+
 /// Both sides for one ship and grid. `options` the steady options (grid, tolerance); the
 /// steps are `step` Lpp in sinkage and `step` rad in trim.
 inline QuasiSteadyStiffness quasi_steady_stiffness(const SteadyProblem& problem, const MassProperties& body,
                                                    const SteadyOptions& options, real step = 1e-3) {
   using namespace detail;
   QuasiSteadyStiffness out;
-  const SteadySolution equilibrium = solve_steady(problem, options);
-  if (!equilibrium.converged) throw std::runtime_error("equilibrium: " + equilibrium.message);
+  const SteadySolution equilibrium = free_floating_equilibrium(problem, options);
   const Attitude at = equilibrium.attitude;
   out.sinkage_m = equilibrium.dynamic_sinkage_m();
   out.trim_rad = equilibrium.dynamic_trim_rad();
@@ -124,9 +138,7 @@ inline QuasiSteadyStiffness quasi_steady_stiffness(const SteadyProblem& problem,
   for (HullBaseFlow& f : still.hull_flow) f.velocity.setZero();
   const Mat6 gravity = held_restoring(still, mass);
 
-  WaveLoadSolver solver(domain, false, Vec3::Zero());
-  const real omega = 1e-3 * std::sqrt(problem.g / problem.length_m);
-  const Mat6 radiation = solver.solve(IncidentWave{omega, M_PI, problem.g}).radiation_force.real();
+  const Mat6 radiation = zero_frequency_loads(domain, problem.length_m).radiation_force.real();
 
   out.linear = block_of(radiation + restoring, at.sinkage_m);
   out.gravity = block_of(gravity, at.sinkage_m);

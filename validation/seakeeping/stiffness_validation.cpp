@@ -82,8 +82,7 @@ int scan_trim(const Level& level) {
   CaseModel model;
   const SteadyProblem problem = problem_at(level, model);
   const SteadyOptions options = options_at(level);
-  const SteadySolution equilibrium = solve_steady(problem, options);
-  if (!equilibrium.converged) throw std::runtime_error("equilibrium: " + equilibrium.message);
+  const SteadySolution equilibrium = testing::free_floating_equilibrium(problem, options);
   constexpr real step = 2.5e-4;
   const real weight = problem.mass_kg * problem.g;
   const real own_moment = equilibrium.pitch_moment_N_m + weight * equilibrium.attitude.to_earth(model.mass.centre_of_gravity_m).x();
@@ -112,8 +111,7 @@ int scan_trim(const Level& level) {
 int translation(const Level& level) {
   CaseModel model;
   const SteadyProblem problem = problem_at(level, model);
-  const SteadySolution equilibrium = solve_steady(problem, options_at(level));
-  if (!equilibrium.converged) throw std::runtime_error("equilibrium: " + equilibrium.message);
+  const SteadySolution equilibrium = testing::free_floating_equilibrium(problem, options_at(level));
   const UnsteadyDomain domain = steady_domain(equilibrium);
   std::cout << fmt::format("{}, {} x {} panels, {} cells per wavelength (Kelvin wavelength {:.3g} m):\n", level.label,
                            level.length_panels, level.girth_panels, level.points_per_wavelength,
@@ -143,9 +141,7 @@ int translation(const Level& level) {
                            "{} of {} points above 10 %\n",
                            residual_sum / scale_sum, above, domain.surface_points.size());
 
-  WaveLoadSolver solver(domain, false, Vec3::Zero());
-  const real omega = 1e-3 * std::sqrt(problem.g / problem.length_m);
-  const WaveLoads loads = solver.solve(IncidentWave{omega, M_PI, problem.g}, true);
+  const WaveLoads loads = testing::zero_frequency_loads(domain, problem.length_m, true);
   const Index n = domain.hull.panel_count();
   real x_min = 1e300, x_max = -1e300;
   for (const Vec3& c : domain.hull.centroids()) {
@@ -196,33 +192,8 @@ int translation(const Level& level) {
   return 0;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  if (argc == 2 && std::string(argv[1]) == "--translation") {
-    try {
-      for (const Level& level : study_levels()) translation(level);
-      return 0;
-    } catch (const std::exception& e) {
-      std::cerr << "stiffness_validation: " << e.what() << '\n';
-      return 1;
-    }
-  }
-  if (argc >= 2 && std::string(argv[1]) == "--scan-trim") {
-    try {
-      if (argc == 3 && std::string(argv[2]) == "wigley") return scan_trim({"Wigley III", "examples/wigley3_journee.yaml", 30, 8, 12});
-      return scan_trim({"S-175", "examples/s175.yaml", 35, 18, 15});
-    } catch (const std::exception& e) {
-      std::cerr << "stiffness_validation: " << e.what() << '\n';
-      return 1;
-    }
-  }
-  if (argc > 3) {
-    std::cerr << "usage: stiffness_validation [OUTPUT_FOLDER] [STEP] | --scan-trim [wigley] | --translation\n";
-    return 2;
-  }
-  const fs::path out = argc >= 2 ? fs::path(argv[1]) : fs::path();
-  const real step = argc == 3 ? std::stod(argv[2]) : 1e-3;
+/// The table and CSV over the six grids; `out` empty: the table only.
+int sweep(const fs::path& out, real step) {
   const std::vector<Level> levels = study_levels();
   std::string csv =
       "# The zero-frequency limit of the full variant against the steady solver's derivative (docs/validation.md\n"
@@ -234,42 +205,60 @@ int main(int argc, char** argv) {
       "steady,linear,radiation,gravity_part,speed_effect_error\n";
   std::cout << "| hull | hull panels / cells per λ | K33 speed effect, steady / linear | K55 | K35 (heave per pitch) "
                "| K53 (pitch per heave) |\n|---|---|---|---|---|---|\n";
-  try {
-    for (const Level& level : levels) {
-      CaseModel model;
-      const SteadyProblem problem = problem_at(level, model);
-      const SteadyOptions options = options_at(level);
-      std::cerr << fmt::format("{}, {} x {} panels, {} cells per wavelength ...\n", level.label, level.length_panels,
-                               level.girth_panels, level.points_per_wavelength);
-      const testing::QuasiSteadyStiffness k = testing::quasi_steady_stiffness(problem, model.mass, options, step);
-      const std::string grid = fmt::format("{} x {} / {}", level.length_panels, level.girth_panels, level.points_per_wavelength);
-      if (!k.failure.empty()) {
-        std::cout << fmt::format("| {} | {} | a steady solve {} | | | |\n", level.label, grid, k.failure);
-        continue;
-      }
-      std::cerr << fmt::format("  the linear model per unit surge (zero exactly): heave force {:.4e} N/m, pitch moment {:.4e} N m/m; "
-                               "body origin {:.4f} m below the earth origin\n",
-                               k.surge_column(0), k.surge_column(1), k.origin_depth_m);
-      auto cell = [&](int r, int c) {
-        return fmt::format("{:.4g} / {:.4g} ({:+.1f} %)", k.steady(r, c) - k.gravity(r, c), k.linear(r, c) - k.gravity(r, c),
-                           100 * k.speed_effect_error(r, c));
-      };
-      std::cout << fmt::format("| {} | {} | {} | {} | {} | {} |\n", level.label, grid, cell(1, 0), cell(2, 1), cell(1, 1),
-                               cell(2, 0));
-      for (int c = 0; c < 2; ++c)
-        for (int r = 0; r < 3; ++r)
-          csv += fmt::format("{},{},{},{},{},{},{},{},{:.10e},{:.10e},{:.10e},{:.10e},{:.6e}\n", level.label,
-                             level.length_panels, level.girth_panels, level.points_per_wavelength, k.hull_panels,
-                             k.surface_cells, row_names[r], column_names[c], k.steady(r, c), k.linear(r, c),
-                             k.radiation(r, c), k.gravity(r, c), k.speed_effect_error(r, c));
+  for (const Level& level : levels) {
+    CaseModel model;
+    const SteadyProblem problem = problem_at(level, model);
+    const SteadyOptions options = options_at(level);
+    std::cerr << fmt::format("{}, {} x {} panels, {} cells per wavelength ...\n", level.label, level.length_panels,
+                             level.girth_panels, level.points_per_wavelength);
+    const testing::QuasiSteadyStiffness k = testing::quasi_steady_stiffness(problem, model.mass, options, step);
+    const std::string grid = fmt::format("{} x {} / {}", level.length_panels, level.girth_panels, level.points_per_wavelength);
+    if (!k.failure.empty()) {
+      std::cout << fmt::format("| {} | {} | a steady solve {} | | | |\n", level.label, grid, k.failure);
+      continue;
     }
-  } catch (const std::exception& e) {
-    std::cerr << "stiffness_validation: " << e.what() << '\n';
-    return 1;
+    std::cerr << fmt::format("  the linear model per unit surge (zero exactly): heave force {:.4e} N/m, pitch moment {:.4e} N m/m; "
+                             "body origin {:.4f} m below the earth origin\n",
+                             k.surge_column(0), k.surge_column(1), k.origin_depth_m);
+    auto cell = [&](int r, int c) {
+      return fmt::format("{:.4g} / {:.4g} ({:+.1f} %)", k.steady(r, c) - k.gravity(r, c), k.linear(r, c) - k.gravity(r, c),
+                         100 * k.speed_effect_error(r, c));
+    };
+    std::cout << fmt::format("| {} | {} | {} | {} | {} | {} |\n", level.label, grid, cell(1, 0), cell(2, 1), cell(1, 1),
+                             cell(2, 0));
+    for (int c = 0; c < 2; ++c)
+      for (int r = 0; r < 3; ++r)
+        csv += fmt::format("{},{},{},{},{},{},{},{},{:.10e},{:.10e},{:.10e},{:.10e},{:.6e}\n", level.label,
+                           level.length_panels, level.girth_panels, level.points_per_wavelength, k.hull_panels,
+                           k.surface_cells, row_names[r], column_names[c], k.steady(r, c), k.linear(r, c),
+                           k.radiation(r, c), k.gravity(r, c), k.speed_effect_error(r, c));
   }
   if (!out.empty()) {
     fs::create_directories(out);
     write_file_atomically(out / "quasi_steady_stiffness.csv", [&](std::ostream& o) { o << csv; });
   }
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string first = argc >= 2 ? argv[1] : "";
+  if (argc > 3 || (first == "--translation" && argc != 2)) {
+    std::cerr << "usage: stiffness_validation [OUTPUT_FOLDER] [STEP] | --scan-trim [wigley] | --translation\n";
+    return 2;
+  }
+  try {
+    const std::vector<Level> levels = study_levels();
+    if (first == "--translation") {
+      for (const Level& level : levels) translation(level);
+      return 0;
+    }
+    // The coarsest Wigley III level, or the S-175's medium one.
+    if (first == "--scan-trim") return scan_trim(argc == 3 && std::string(argv[2]) == "wigley" ? levels[0] : levels[4]);
+    return sweep(first.empty() ? fs::path() : fs::path(first), argc == 3 ? std::stod(argv[2]) : 1e-3);
+  } catch (const std::exception& e) {
+    std::cerr << "stiffness_validation: " << e.what() << '\n';
+    return 1;
+  }
 }
