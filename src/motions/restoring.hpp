@@ -3,6 +3,7 @@
 // the steady pressure gradient seen by the moving hull, -rho s . a_g, and the weight.
 // Hydrostatic restoring is not added separately: at zero speed this is it.
 #include "geometry/mass_properties.hpp"
+#include "seakeeping/steady_pressure_gradient_load.hpp"  // steady_acceleration_minus_gravity
 #include "seakeeping/unsteady_domain.hpp"
 
 namespace seakeep {
@@ -16,13 +17,10 @@ enum class WeightTerms {
 /// R with force and moment about the origin = R u, u = (surge .. yaw) of the origin:
 ///   rows 1-3: rho int (s . a_g) n dS  + weight terms,
 ///   rows 4-6: rho int (s . a_g) (x cross n) dS + weight terms,
-/// s = u + alpha cross x, a_g = H V + (0, 0, g) of the steady flow per hull panel, the
-/// integrals exact for a panelwise constant a_g (edge-midpoint rule on each triangle).
+/// s = u + alpha cross x, a_g = H V + (0, 0, g) of the steady flow per hull panel
+/// (steady_pressure_gradient_load).
 /// `mass` in the earth frame at the steady attitude. At U = 0 with x_g = x_b it is minus
 /// the hydrostatic matrix (tests/restoring_consistency_test.cpp).
 Mat6 restoring_matrix(const UnsteadyDomain& domain, const MassProperties& mass, WeightTerms weight);
-
-/// a_g = H V + (0, 0, g) at one hull panel.
-Vec3 steady_acceleration_minus_gravity(const HullBaseFlow& base, real g);
 
 }  // namespace seakeep

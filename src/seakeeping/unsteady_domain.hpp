@@ -2,6 +2,7 @@
 // The geometry and the base flow of the unsteady problem at one speed: the steady wetted
 // hull and the free-surface grid on the steady wave surface (method.md sec. 4), with the
 // steady flow sampled where the unsteady conditions need it.
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,22 @@ struct HullBaseFlow {
   Vec3 velocity = Vec3::Zero();
   Mat3 hessian = Mat3::Zero();
   real pressure_Pa = 0;  ///< p0 = rho (U^2/2 - |grad Phi|^2/2 - g z)
+};
+
+/// How the surge and sway radiation problems take in the steady flow.
+enum class TranslationModes : std::uint8_t {
+  /// phi_j = -d phi_s / dx_j + chi_j (j = 1, 2; phi_s = Phi + U x the steady disturbance):
+  /// moved along x or y the steady flow is the same flow, so -d phi_s / dx_j meets the
+  /// m-term hull condition and, at omega_e = 0, the free-surface condition exactly.
+  /// chi_j carries the rest: d chi / dn = i omega_e n_j on the hull and, on the surface,
+  /// the parts of L(omega_e) that -d phi_s / dx_j does not meet, (i omega_e L1 - omega_e^2 L2)
+  /// d phi_s / dx_j. Only the steady velocity and, on the surface, its Hessian enter; the
+  /// hull Hessian drops out, with its errors at the hull's sharp edges, and a surge or sway
+  /// at omega_e -> 0 changes no force (docs/theory.md sec. 3.4a).
+  moved_steady_flow,
+  /// The m-terms -(H n)_j of the hull Hessian in the hull condition, as for the other
+  /// modes (method.md sec. 4.4 as written); kept for the check that shows why not.
+  hull_hessian,
 };
 
 /// Everything the unsteady operators need at one speed. On the y >= 0 half
@@ -40,6 +57,7 @@ struct UnsteadyDomain {
   Vec3 steady_moment_N_m = Vec3::Zero();  ///< -int p0 (x cross n) dS, about the origin
   /// Hull panels whose Hessian is the sources' own off the panel (steady_domain).
   Index hull_hessian_off_surface_panels = 0;
+  TranslationModes translation_modes = TranslationModes::moved_steady_flow;
 };
 
 /// The classical variant (method.md sec. 6): Phi = -U x, flat surface z = 0, the hull at

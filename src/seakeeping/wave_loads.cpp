@@ -9,6 +9,7 @@
 #include "core/memory_budget.hpp"
 #include "core/stopwatch.hpp"
 #include "seakeeping/rigid_body_modes.hpp"
+#include "seakeeping/steady_pressure_gradient_load.hpp"
 
 namespace seakeep {
 namespace {
@@ -32,6 +33,16 @@ struct SymmetryClass {
 };
 
 
+/// Whether mode j's potential is the moved steady flow plus a remainder (TranslationModes).
+bool moved_steady_flow(const UnsteadyDomain& d, int mode) {
+  return d.translation_modes == TranslationModes::moved_steady_flow && (mode == 0 || mode == 1);
+}
+
+/// d phi_s / dx_j of the steady disturbance phi_s = Phi + U x, from the velocity V = grad Phi.
+real steady_disturbance_derivative(const Vec3& velocity, int mode, real speed_m_s) {
+  return velocity(mode) + (mode == 0 ? speed_m_s : 0.0);
+}
+
 }  // namespace
 
 real encounter_tau(real omega_e, real speed_m_s, real g) { return omega_e * speed_m_s / g; }
@@ -50,6 +61,7 @@ WaveLoadSolver::WaveLoadSolver(UnsteadyDomain domain, bool antisymmetric, Vec3 p
                    "use fewer free-surface cells (steady.free_surface) or hull panels (numerics.hull_panels)");
   }
   for (Index i = 0; i < domain_.hull.panel_count(); ++i) wetted_surface_m2_ += domain_.hull.areas()[size_t(i)];
+  moved_flow_convective_force_ = steady_pressure_gradient_load(domain_);
   if (domain_.half_domain) {
     wetted_surface_m2_ *= 2;
     symmetric_ = assemble_unsteady_operator(domain_, ImageSystem::symmetric_in_y());
@@ -146,7 +158,7 @@ WaveLoads WaveLoadSolver::solve(const IncidentWave& wave, bool keep_hull_pressur
       const Vec6 m = m_terms(x, n, d.hull_flow[size_t(k)].velocity, d.hull_flow[size_t(k)].hessian);
       for (size_t j = 0; j < c.modes.size(); ++j) {
         const int mode = c.modes[j];
-        rhs(k, Index(j)) = i * omega_e * normal[mode] + m[mode];
+        rhs(k, Index(j)) = i * omega_e * normal[mode] + (moved_steady_flow(d, mode) ? 0.0 : m[mode]);
       }
       rhs(k, columns - 1) = -n.cast<complex>().dot(wave.gradient(x, c.part));
     }
@@ -155,21 +167,52 @@ WaveLoads WaveLoadSolver::solve(const IncidentWave& wave, bool keep_hull_pressur
       rhs(nh + r, columns - 1) = -op.conditions[size_t(r)].apply(
           omega_e, wave.potential(x, c.part), wave.gradient(x, c.part), wave.hessian(x, c.part));
     }
+    // Surge and sway as the moved steady flow psi = d phi_s / dx_j: chi = phi_j + psi must
+    // meet L(omega_e) chi = L(omega_e) psi. L0 psi = 0 exactly (the steady flow moved is a
+    // steady flow), so the right-hand side is (i omega_e L1 - omega_e^2 L2) psi, with
+    // grad psi = H e_j and L1 psi = B psi + 2 V . grad psi.
+    for (size_t j = 0; j < c.modes.size(); ++j) {
+      const int mode = c.modes[j];
+      if (!moved_steady_flow(d, mode)) continue;
+      for (Index r = 0; r < op.surface_count; ++r) {
+        const FreeSurfaceBaseFlow& b = d.surface_flow[size_t(r)];
+        const real psi = steady_disturbance_derivative(b.velocity, mode, U);
+        const real v_dot_grad_psi = (b.hessian * b.velocity)(mode);
+        rhs(nh + r, Index(j)) = i * omega_e * (b.b * psi + 2 * v_dot_grad_psi) - omega_e * omega_e * psi;
+      }
+    }
     const ComplexMatrix strengths = lu.solve(rhs);
     system_ = std::move(lu).release();
     out.timings.solve_s += seconds_since(t);
 
     t = Clock::now();
     // Pressure at the hull points, -rho (i omega_e phi + V . grad phi), per column.
-    const ComplexMatrix potential = real_times(op.hull_potential_t.transpose(), strengths);
-    const ComplexMatrix convective = real_times(op.hull_convective_t.transpose(), strengths);
+    ComplexMatrix potential = real_times(op.hull_potential_t.transpose(), strengths);
+    ComplexMatrix convective = real_times(op.hull_convective_t.transpose(), strengths);
+    // phi_j = chi - psi on the hull, and V . grad psi = a_j there. Its pressure rho a_j is
+    // kept in the hull pressure but left out of the integration below: its force is minus
+    // the restoring's pressure part of mode j, taken by the restoring's own rule, so that
+    // the two cancel exactly as omega_e -> 0 (a surge or sway then changes no force).
+    ComplexMatrix convective_integrated = convective;
+    for (size_t j = 0; j < c.modes.size(); ++j) {
+      const int mode = c.modes[j];
+      if (!moved_steady_flow(d, mode)) continue;
+      for (Index k = 0; k < nh; ++k) {
+        const HullBaseFlow& b = d.hull_flow[size_t(k)];
+        potential(k, Index(j)) -= steady_disturbance_derivative(b.velocity, mode, U);
+        convective(k, Index(j)) -= (b.hessian * b.velocity)(mode);
+      }
+    }
     const ComplexMatrix pressure = -rho * (i * omega_e * potential + convective);
+    const ComplexMatrix pressure_integrated = -rho * (i * omega_e * potential + convective_integrated);
     for (Index col = 0; col < columns; ++col) {
       Vec6c force = Vec6c::Zero();
+      if (col < columns - 1 && moved_steady_flow(d, c.modes[size_t(col)]))
+        force = -moved_flow_convective_force_.col(c.modes[size_t(col)]).cast<complex>();
       for (Index k = 0; k < nh; ++k) {
         const Vec3& x = op.hull_points[size_t(k)];
         const Vec3& n = op.hull_normals[size_t(k)];
-        const complex p = pressure(k, col);
+        const complex p = pressure_integrated(k, col);
         force += (-p * area[size_t(k)]) * generalised_normal(x, n).cast<complex>();
         if (c.parity != 0)
           force += (-real(c.parity) * p * area[size_t(k)]) *

@@ -71,6 +71,9 @@ class WaveLoadSolver {
   UnsteadyDomain domain_;
   Vec3 propeller_m_;
   real wetted_surface_m2_ = 0;
+  /// rho int (s . a_g) N dS (steady_pressure_gradient_load): its surge and sway columns are
+  /// minus the force of V . grad psi, the moved steady flow's convective pressure.
+  Mat6 moved_flow_convective_force_ = Mat6::Zero();
   UnsteadyOperator symmetric_;
   std::optional<UnsteadyOperator> antisymmetric_;
   /// d/dx at the propeller of each unit source of the symmetric (or whole-domain) class:

@@ -11,11 +11,14 @@
 // (every entry of both sides). STEP: the steady side's steps, in Lpp of sinkage and in rad
 // of trim (default 1e-3). About 6 min. --scan-trim: the S-175's medium level held at its
 // equilibrium trim plus -4 ... 4 steps of 2.5e-4 rad, the pitch moment and its change per
-// step (1 min; `wigley`: the coarsest Wigley III level). --translation: how far the
-// zero-frequency surge problem is from the steady flow moved along x, its exact solution
-// phi_1 = -d phi / dx, on the same six grids (1 min): the
-// free-surface condition applied to -d Phi / dx, and the surge pressure
-// -rho V . grad phi_1 + s . grad p0 (zero for the exact solution) in ten bands along the hull.
+// step (1 min; `wigley`: the coarsest Wigley III level). --translation: the zero-frequency
+// surge and sway problems against their exact solution, the steady flow moved along x or
+// y, phi_j = -d Phi / dx_j, on the same six grids (2 min): the free-surface condition
+// applied to -d Phi / dx; with the hull Hessian's m-terms (TranslationModes::hull_hessian)
+// the surge pressure -rho V . grad phi_1 + s . grad p0 (zero for the exact solution) in ten
+// bands along the hull; for both forms the hull potentials against -d Phi / dx_j and the
+// radiation force against the restoring's pressure part it must cancel; the roll
+// stiffness's parts.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -31,6 +34,7 @@
 #include "io/atomic_file.hpp"
 #include "io/case_file.hpp"
 #include "io/case_model.hpp"
+#include "seakeeping/steady_pressure_gradient_load.hpp"
 #include "support/quasi_steady_stiffness.hpp"
 
 namespace fs = std::filesystem;
@@ -105,6 +109,59 @@ int scan_trim(const Level& level) {
   return 0;
 }
 
+/// Both forms of the surge and sway problems (TranslationModes) at omega_e -> 0 in
+/// bow-quartering seas: their hull potential against -d Phi / dx_j, and their radiation
+/// force against the restoring's pressure part rho int a_j N dS, which it must cancel.
+/// Then the roll stiffness's parts, which no independent figure checks.
+void translation_forms(const UnsteadyDomain& equilibrium_domain, real length_m) {
+  const char* names[] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+  const Mat6 pressure = steady_pressure_gradient_load(equilibrium_domain);
+  UnsteadyDomain still = equilibrium_domain;
+  for (HullBaseFlow& f : still.hull_flow) f.velocity.setZero();
+  const Mat6 gravity = steady_pressure_gradient_load(still);
+  const real omega = 1e-3 * std::sqrt(equilibrium_domain.g / length_m);
+  for (const TranslationModes form : {TranslationModes::moved_steady_flow, TranslationModes::hull_hessian}) {
+    UnsteadyDomain domain = equilibrium_domain;
+    domain.translation_modes = form;
+    WaveLoadSolver solver(domain, true, Vec3::Zero());
+    const WaveLoads loads = solver.solve(IncidentWave{omega, 150 * M_PI / 180, domain.g}, true);
+    const Mat6 radiation = loads.radiation_force.real();
+    std::cout << fmt::format("  {} (omega_e -> 0, 150 deg):\n", form == TranslationModes::moved_steady_flow
+                                                                    ? "surge and sway as the moved steady flow (the run's)"
+                                                                    : "surge and sway from the hull Hessian's m-terms");
+    const Index n = domain.hull.panel_count();
+    for (int mode : {0, 1}) {
+      // The hull potential against -d Phi / dx_j, each less its area-weighted mean (the
+      // potential's constant is free).
+      real mean_exact = 0, mean_got = 0, area_sum = 0;
+      for (Index i = 0; i < n; ++i) {
+        const real area = domain.hull.areas()[size_t(i)];
+        mean_exact -= area * domain.hull_flow[size_t(i)].velocity(mode);
+        mean_got += area * loads.hull_potential(i, mode).real();
+        area_sum += area;
+      }
+      real miss = 0, size = 0;
+      for (Index i = 0; i < n; ++i) {
+        const real area = domain.hull.areas()[size_t(i)];
+        const real exact = -domain.hull_flow[size_t(i)].velocity(mode) - mean_exact / area_sum;
+        const real got = loads.hull_potential(i, mode).real() - mean_got / area_sum;
+        miss += area * (got - exact) * (got - exact);
+        size += area * exact * exact;
+      }
+      std::cout << fmt::format("    {}: hull potential misses -d Phi/d{} by {:.3f} of its rms; per unit {}:\n", names[mode],
+                               mode == 0 ? "x" : "y", std::sqrt(miss / size), names[mode]);
+      for (int row : mode == 0 ? std::vector<int>{0, 2, 4} : std::vector<int>{1, 3, 5})
+        std::cout << fmt::format("      {} row: radiation {:+.4e}, restoring's pressure part {:+.4e}, sum (zero exactly) {:+.4e}\n",
+                                 names[row], radiation(row, mode), pressure(row, mode),
+                                 radiation(row, mode) + pressure(row, mode));
+    }
+    if (form == TranslationModes::moved_steady_flow)
+      std::cout << fmt::format("    roll stiffness: restoring's pressure part {:+.4e} N m/rad, of which speed {:+.4e}; "
+                               "radiation {:+.4e}\n",
+                               pressure(3, 3), pressure(3, 3) - gravity(3, 3), radiation(3, 3));
+  }
+}
+
 /// The zero-frequency surge problem against its exact solution, the steady flow moved
 /// along x: phi_1 = -d Phi / dx (up to a constant), for which the pressure
 /// -rho V . grad phi_1 - rho a_g,x on the hull vanishes (method.md sec. 4.6).
@@ -112,7 +169,10 @@ int translation(const Level& level) {
   CaseModel model;
   const SteadyProblem problem = problem_at(level, model);
   const SteadySolution equilibrium = testing::free_floating_equilibrium(problem, options_at(level));
-  const UnsteadyDomain domain = steady_domain(equilibrium);
+  // The pointwise figures below are those of the hull Hessian's m-terms: the moved steady
+  // flow the run takes meets them by construction.
+  UnsteadyDomain domain = steady_domain(equilibrium);
+  domain.translation_modes = TranslationModes::hull_hessian;
   std::cout << fmt::format("{}, {} x {} panels, {} cells per wavelength (Kelvin wavelength {:.3g} m):\n", level.label,
                            level.length_panels, level.girth_panels, level.points_per_wavelength,
                            kelvin_wavelength(problem.speed_m_s, problem.g));
@@ -181,7 +241,7 @@ int translation(const Level& level) {
     absolute += std::abs(p1) * area;
     reference += std::abs(steady_part) * area;
   }
-  std::cout << fmt::format("  surge pressure (zero exactly): int |p1| dS {:.3f} of int |rho a_g,x| dS; heave force per unit surge "
+  std::cout << fmt::format("  surge pressure with the hull Hessian's m-terms (zero exactly): int |p1| dS {:.3f} of int |rho a_g,x| dS; heave force per unit surge "
                            "{:.4e} N/m, by band from stern to bow ({:.3g} m each):\n",
                            absolute / reference, std::accumulate(force.begin(), force.end(), 0.0), (x_max - x_min) / bands);
   for (int b = 0; b < bands; ++b)
@@ -189,6 +249,7 @@ int translation(const Level& level) {
                              "the fitted a_x less the sources' {:+.3e})\n",
                              x_min + b * (x_max - x_min) / bands, x_min + (b + 1) * (x_max - x_min) / bands,
                              force[size_t(b)], size[size_t(b)], uncertainty[size_t(b)]);
+  translation_forms(steady_domain(equilibrium), problem.length_m);
   return 0;
 }
 
