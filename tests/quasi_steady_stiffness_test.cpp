@@ -8,7 +8,7 @@
 // gravity part of a_g alone on the same hull, which both share. On this hull it is 4 % of
 // the heave stiffness and 11 % of the pitch stiffness. Over three grids (docs/validation.md
 // sec. 5.3b) the linear model's speed effect is within 3.4-10 % of the steady solver's in
-// heave, 1.6-2.9 % in pitch and 6-11 % in the heave force per unit pitch; the pitch moment
+// heave, 1.7-2.8 % in pitch and 6-10.5 % in the heave force per unit pitch; the pitch moment
 // per unit heave, a few newtons, is 3-4 times the steady solver's and is not asserted.
 // Asserted on this, the coarsest grid: 10 % in heave and pitch, 15 % for the coupling.
 // Without the translational m-terms the heave speed effect is -137 N/m against +248.
@@ -27,10 +27,7 @@ namespace {
 
 TEST(QuasiSteadyStiffness, ZeroFrequencyLimitMatchesTheSteadySolversDerivative) {
   const testing::LoadedCase wigley = testing::load_case("examples/wigley3_journee.yaml", 30, 8);
-  SteadyOptions options;
-  options.grid.points_per_wavelength = 12;
-  options.tolerance = 1e-6;
-  options.max_iterations = 40;
+  const SteadyOptions options = testing::tightly_converged_options(12);
   const testing::QuasiSteadyStiffness k = testing::quasi_steady_stiffness(wigley.problem, wigley.model.mass, options);
   ASSERT_EQ(k.failure, "");
 

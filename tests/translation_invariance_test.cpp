@@ -22,23 +22,16 @@
 #include <cmath>
 #include <iostream>
 
-#include "motions/restoring.hpp"
+#include "seakeeping/steady_pressure_gradient_load.hpp"
 #include "seakeeping/wave_loads.hpp"
 #include "support/case_problem.hpp"
+#include "support/quasi_steady_stiffness.hpp"  // the zero-frequency checks' steady options
 
 namespace seakeep {
 namespace {
 
 constexpr int surge = 0, sway = 1;
 const char* mode_names[] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
-
-/// rho int a_j N dS: the restoring with neither weight nor the steady force and moment turned.
-Mat6 restoring_pressure_part(const UnsteadyDomain& domain) {
-  UnsteadyDomain pressure_only = domain;
-  pressure_only.steady_force_N.setZero();
-  pressure_only.steady_moment_N_m.setZero();
-  return restoring_matrix(pressure_only, MassProperties{}, WeightTerms::general);
-}
 
 /// The radiation force at omega_e sqrt(L/g) = 1e-3 in bow-quartering seas (both classes).
 Mat6 zero_frequency_radiation(const UnsteadyDomain& domain, real length_m) {
@@ -50,7 +43,7 @@ Mat6 zero_frequency_radiation(const UnsteadyDomain& domain, real length_m) {
 /// The largest |radiation + restoring| over the rows of the surge and sway columns, over
 /// the largest |restoring| there.
 real translation_miss(const UnsteadyDomain& domain, real length_m, const char* label) {
-  const Mat6 pressure = restoring_pressure_part(domain);
+  const Mat6 pressure = steady_pressure_gradient_load(domain);  // rho int a_j N dS
   const Mat6 radiation = zero_frequency_radiation(domain, length_m);
   real miss = 0, size = 0;
   std::cout << label << ":\n";
@@ -59,7 +52,7 @@ real translation_miss(const UnsteadyDomain& domain, real length_m, const char* l
       const real sum = radiation(row, column) + pressure(row, column);
       miss = std::max(miss, std::abs(sum));
       size = std::max(size, std::abs(pressure(row, column)));
-      if (std::abs(pressure(row, column)) > 0)
+      if (row % 2 == column)  // the other class's rows are zero by symmetry
         std::cout << fmt::format("  per unit {}, {} row: radiation {:+.4e}, restoring {:+.4e}, sum {:+.4e}\n",
                                  mode_names[column], mode_names[row], radiation(row, column), pressure(row, column), sum);
     }
@@ -68,12 +61,7 @@ real translation_miss(const UnsteadyDomain& domain, real length_m, const char* l
 
 TEST(TranslationInvariance, ZeroFrequencySurgeAndSwayChangeNoForce) {
   const testing::LoadedCase wigley = testing::load_case("examples/wigley3_journee.yaml", 30, 8);
-  SteadyOptions options;
-  options.grid.points_per_wavelength = 12;
-  options.tolerance = 1e-6;
-  options.max_iterations = 40;
-  const SteadySolution steady = solve_steady(wigley.problem, options);
-  ASSERT_TRUE(steady.converged) << steady.message;
+  const SteadySolution steady = testing::free_floating_equilibrium(wigley.problem, testing::tightly_converged_options(12));
   UnsteadyDomain domain = steady_domain(steady);
 
   const real moved = translation_miss(domain, wigley.problem.length_m, "Wigley III, Fn 0.3, the moved steady flow");

@@ -120,7 +120,9 @@ json seakeeping_summary_json(const SeakeepingRun& run) {
       {"split_at_speed",
        "radiation force F = omega_e^2 A - i omega_e B; the frequency-independent in-phase part of the radiation "
        "pressure (m-terms, V.grad phi) is in A; restoring (steady pressure gradient -rho s.a_g and weight) is "
-       "given separately as restoring_matrix_origin; the RAOs do not depend on the split"},
+       "given separately as restoring_matrix_origin; its surge and sway columns at speed (the steady pressure "
+       "gradient's part) are cancelled by the radiation force as omega_e -> 0, where a surge or sway changes no "
+       "force; the RAOs do not depend on the split"},
       {"tau_limit", fmt::format("frequencies with tau = omega_e U / g <= {:.2f} or omega_e <= 0 are skipped",
                                 run.options.minimum_tau)}};
   j["surge_correction"] = {{"resistance_slope_N_s_m", run.options.surge.resistance_slope_N_s_m},

@@ -102,6 +102,17 @@ inline StiffnessBlock block_of(const Mat6& k, real origin_depth_m) {
 
 }  // namespace detail
 
+/// The steady options of the zero-frequency checks: `points_per_wavelength` cells per
+/// Kelvin wavelength, converged tightly (1e-6) so that the differences are not the
+/// iteration's.
+inline SteadyOptions tightly_converged_options(real points_per_wavelength) {
+  SteadyOptions options;
+  options.grid.points_per_wavelength = points_per_wavelength;
+  options.tolerance = 1e-6;
+  options.max_iterations = 40;
+  return options;
+}
+
 /// The free-floating steady solution; throws if it does not converge.
 inline SteadySolution free_floating_equilibrium(const SteadyProblem& problem, const SteadyOptions& options) {
   SteadySolution equilibrium = solve_steady(problem, options);

@@ -72,13 +72,7 @@ SteadyProblem problem_at(const Level& level, CaseModel& model) {
   return steady_problem_for(model, floating_position_at_rest(model));
 }
 
-SteadyOptions options_at(const Level& level) {
-  SteadyOptions options;
-  options.grid.points_per_wavelength = level.points_per_wavelength;
-  options.tolerance = 1e-6;
-  options.max_iterations = 40;
-  return options;
-}
+SteadyOptions options_at(const Level& level) { return testing::tightly_converged_options(level.points_per_wavelength); }
 
 /// How smooth the steady side's pitch moment is in trim: the held ship at the
 /// equilibrium's trim plus k steps, k = -4 ... 4.
