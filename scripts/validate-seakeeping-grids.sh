@@ -12,8 +12,8 @@
 # and docs/figures/seakeeping_s175_band_convergence.png. Then the same three with the unsteady
 # sources 2 spacings high (s175_band_h2_*.yaml) into s175_band_h2_convergence.csv and
 # docs/figures/seakeeping_s175_band_h2_convergence.png.
-# Running time: about 15 min once built for the graded grids (coarse 5 s, medium 25 s, fine
-# 3 min, finer 11-14 min), and about 13 min for each square-band study (finer 10 min).
+# Running time: about 30 min once built: 11 min for the graded grids (coarse and medium
+# seconds, fine 1 min, finer 9 min), and 9 min for each square-band study (finer 7-8 min).
 #
 # Usage: scripts/validate-seakeeping-grids.sh
 set -euo pipefail
