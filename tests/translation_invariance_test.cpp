@@ -23,9 +23,8 @@
 #include <iostream>
 
 #include "seakeeping/steady_pressure_gradient_load.hpp"
-#include "seakeeping/wave_loads.hpp"
 #include "support/case_problem.hpp"
-#include "support/quasi_steady_stiffness.hpp"  // the zero-frequency checks' steady options
+#include "support/quasi_steady_stiffness.hpp"  // the zero-frequency checks' options and loads
 
 namespace seakeep {
 namespace {
@@ -33,18 +32,12 @@ namespace {
 constexpr int surge = 0, sway = 1;
 const char* mode_names[] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
 
-/// The radiation force at omega_e sqrt(L/g) = 1e-3 in bow-quartering seas (both classes).
-Mat6 zero_frequency_radiation(const UnsteadyDomain& domain, real length_m) {
-  WaveLoadSolver solver(domain, true, Vec3::Zero());
-  const real omega = 1e-3 * std::sqrt(domain.g / length_m);
-  return solver.solve(IncidentWave{omega, 150 * M_PI / 180, domain.g}).radiation_force.real();
-}
-
 /// The largest |radiation + restoring| over the rows of the surge and sway columns, over
 /// the largest |restoring| there.
 real translation_miss(const UnsteadyDomain& domain, real length_m, const char* label) {
   const Mat6 pressure = steady_pressure_gradient_load(domain);  // rho int a_j N dS
-  const Mat6 radiation = zero_frequency_radiation(domain, length_m);
+  // Bow-quartering seas, so that both classes are solved.
+  const Mat6 radiation = testing::zero_frequency_loads(domain, length_m, false, 150 * M_PI / 180).radiation_force.real();
   real miss = 0, size = 0;
   std::cout << label << ":\n";
   for (int column : {surge, sway})

@@ -33,11 +33,6 @@ struct SymmetryClass {
 };
 
 
-/// Whether mode j's potential is the moved steady flow plus a remainder (TranslationModes).
-bool moved_steady_flow(const UnsteadyDomain& d, int mode) {
-  return d.translation_modes == TranslationModes::moved_steady_flow && (mode == 0 || mode == 1);
-}
-
 /// d phi_s / dx_j of the steady disturbance phi_s = Phi + U x, from the velocity V = grad Phi.
 real steady_disturbance_derivative(const Vec3& velocity, int mode, real speed_m_s) {
   return velocity(mode) + (mode == 0 ? speed_m_s : 0.0);
@@ -61,7 +56,25 @@ WaveLoadSolver::WaveLoadSolver(UnsteadyDomain domain, bool antisymmetric, Vec3 p
                    "use fewer free-surface cells (steady.free_surface) or hull panels (numerics.hull_panels)");
   }
   for (Index i = 0; i < domain_.hull.panel_count(); ++i) wetted_surface_m2_ += domain_.hull.areas()[size_t(i)];
-  moved_flow_convective_force_ = steady_pressure_gradient_load(domain_);
+  if (domain_.translation_modes == TranslationModes::moved_steady_flow) {
+    // psi_j = d phi_s / dx_j and what the solves need of it, once per speed: on the hull
+    // psi and V . grad psi = (H V)_j; on the surface psi and L1 psi = B psi + 2 V . grad psi
+    // (grad psi = H e_j); the force of V . grad psi by the restoring's rule.
+    const Mat6 pressure_gradient_load = steady_pressure_gradient_load(domain_);
+    for (int mode : {0, 1}) {
+      MovedSteadyFlow& m = moved_[size_t(mode)];
+      for (const HullBaseFlow& b : domain_.hull_flow) {
+        m.hull_psi.push_back(steady_disturbance_derivative(b.velocity, mode, domain_.speed_m_s));
+        m.hull_convective.push_back((b.hessian * b.velocity)(mode));
+      }
+      for (const FreeSurfaceBaseFlow& b : domain_.surface_flow) {
+        const real psi = steady_disturbance_derivative(b.velocity, mode, domain_.speed_m_s);
+        m.surface_psi.push_back(psi);
+        m.surface_l1.push_back(b.b * psi + 2 * (b.hessian * b.velocity)(mode));
+      }
+      m.convective_force = -pressure_gradient_load.col(mode);
+    }
+  }
   if (domain_.half_domain) {
     wetted_surface_m2_ *= 2;
     symmetric_ = assemble_unsteady_operator(domain_, ImageSystem::symmetric_in_y());
@@ -158,7 +171,7 @@ WaveLoads WaveLoadSolver::solve(const IncidentWave& wave, bool keep_hull_pressur
       const Vec6 m = m_terms(x, n, d.hull_flow[size_t(k)].velocity, d.hull_flow[size_t(k)].hessian);
       for (size_t j = 0; j < c.modes.size(); ++j) {
         const int mode = c.modes[j];
-        rhs(k, Index(j)) = i * omega_e * normal[mode] + (moved_steady_flow(d, mode) ? 0.0 : m[mode]);
+        rhs(k, Index(j)) = i * omega_e * normal[mode] + (moved_steady_flow(mode) ? 0.0 : m[mode]);
       }
       rhs(k, columns - 1) = -n.cast<complex>().dot(wave.gradient(x, c.part));
     }
@@ -169,17 +182,12 @@ WaveLoads WaveLoadSolver::solve(const IncidentWave& wave, bool keep_hull_pressur
     }
     // Surge and sway as the moved steady flow psi = d phi_s / dx_j: chi = phi_j + psi must
     // meet L(omega_e) chi = L(omega_e) psi. L0 psi = 0 exactly (the steady flow moved is a
-    // steady flow), so the right-hand side is (i omega_e L1 - omega_e^2 L2) psi, with
-    // grad psi = H e_j and L1 psi = B psi + 2 V . grad psi.
+    // steady flow), so the right-hand side is (i omega_e L1 - omega_e^2 L2) psi.
     for (size_t j = 0; j < c.modes.size(); ++j) {
-      const int mode = c.modes[j];
-      if (!moved_steady_flow(d, mode)) continue;
-      for (Index r = 0; r < op.surface_count; ++r) {
-        const FreeSurfaceBaseFlow& b = d.surface_flow[size_t(r)];
-        const real psi = steady_disturbance_derivative(b.velocity, mode, U);
-        const real v_dot_grad_psi = (b.hessian * b.velocity)(mode);
-        rhs(nh + r, Index(j)) = i * omega_e * (b.b * psi + 2 * v_dot_grad_psi) - omega_e * omega_e * psi;
-      }
+      if (!moved_steady_flow(c.modes[j])) continue;
+      const MovedSteadyFlow& m = moved_[size_t(c.modes[j])];
+      for (Index r = 0; r < op.surface_count; ++r)
+        rhs(nh + r, Index(j)) = i * omega_e * m.surface_l1[size_t(r)] - omega_e * omega_e * m.surface_psi[size_t(r)];
     }
     const ComplexMatrix strengths = lu.solve(rhs);
     system_ = std::move(lu).release();
@@ -188,31 +196,25 @@ WaveLoads WaveLoadSolver::solve(const IncidentWave& wave, bool keep_hull_pressur
     t = Clock::now();
     // Pressure at the hull points, -rho (i omega_e phi + V . grad phi), per column.
     ComplexMatrix potential = real_times(op.hull_potential_t.transpose(), strengths);
-    ComplexMatrix convective = real_times(op.hull_convective_t.transpose(), strengths);
-    // phi_j = chi - psi on the hull, and V . grad psi = a_j there. Its pressure rho a_j is
-    // kept in the hull pressure but left out of the integration below: its force is minus
-    // the restoring's pressure part of mode j, taken by the restoring's own rule, so that
-    // the two cancel exactly as omega_e -> 0 (a surge or sway then changes no force).
-    ComplexMatrix convective_integrated = convective;
+    const ComplexMatrix convective = real_times(op.hull_convective_t.transpose(), strengths);
+    // phi_j = chi - psi on the hull. The pressure -rho V . grad (-psi) = rho a_j is left out
+    // of `pressure`: its force is taken by the restoring's own rule (convective_force), so
+    // that the two cancel exactly as omega_e -> 0 (a surge or sway then changes no force);
+    // the hull pressure returned includes it.
+    const MovedSteadyFlow* moved_column[6] = {};
     for (size_t j = 0; j < c.modes.size(); ++j) {
-      const int mode = c.modes[j];
-      if (!moved_steady_flow(d, mode)) continue;
-      for (Index k = 0; k < nh; ++k) {
-        const HullBaseFlow& b = d.hull_flow[size_t(k)];
-        potential(k, Index(j)) -= steady_disturbance_derivative(b.velocity, mode, U);
-        convective(k, Index(j)) -= (b.hessian * b.velocity)(mode);
-      }
+      if (!moved_steady_flow(c.modes[j])) continue;
+      moved_column[j] = &moved_[size_t(c.modes[j])];
+      for (Index k = 0; k < nh; ++k) potential(k, Index(j)) -= moved_column[j]->hull_psi[size_t(k)];
     }
     const ComplexMatrix pressure = -rho * (i * omega_e * potential + convective);
-    const ComplexMatrix pressure_integrated = -rho * (i * omega_e * potential + convective_integrated);
     for (Index col = 0; col < columns; ++col) {
-      Vec6c force = Vec6c::Zero();
-      if (col < columns - 1 && moved_steady_flow(d, c.modes[size_t(col)]))
-        force = -moved_flow_convective_force_.col(c.modes[size_t(col)]).cast<complex>();
+      const MovedSteadyFlow* moved = col < columns - 1 ? moved_column[col] : nullptr;
+      Vec6c force = moved ? Vec6c(moved->convective_force.cast<complex>()) : Vec6c::Zero();
       for (Index k = 0; k < nh; ++k) {
         const Vec3& x = op.hull_points[size_t(k)];
         const Vec3& n = op.hull_normals[size_t(k)];
-        const complex p = pressure_integrated(k, col);
+        const complex p = pressure(k, col);
         force += (-p * area[size_t(k)]) * generalised_normal(x, n).cast<complex>();
         if (c.parity != 0)
           force += (-real(c.parity) * p * area[size_t(k)]) *
@@ -226,10 +228,11 @@ WaveLoads WaveLoadSolver::solve(const IncidentWave& wave, bool keep_hull_pressur
         // The mirror image carries the class's parity; the two diffraction classes add.
         const Index target = col < columns - 1 ? Index(c.modes[size_t(col)]) : diffraction_pressure_column;
         for (Index k = 0; k < nh; ++k) {
-          out.hull_pressure(k, target) += pressure(k, col);
+          const complex p = pressure(k, col) + (moved ? rho * moved->hull_convective[size_t(k)] : 0.0);
+          out.hull_pressure(k, target) += p;
           out.hull_potential(k, target) += potential(k, col);
           if (c.parity != 0) {
-            out.hull_pressure(nh + k, target) += real(c.parity) * pressure(k, col);
+            out.hull_pressure(nh + k, target) += real(c.parity) * p;
             out.hull_potential(nh + k, target) += real(c.parity) * potential(k, col);
           }
         }

@@ -2,6 +2,7 @@
 // Radiation and diffraction at one wave frequency and heading: the unit radiation
 // potentials and the diffraction potential on the steady hull and surface, and the forces
 // their pressure exerts (method.md sec. 4.4-4.6). Motions are the next layer's business.
+#include <array>
 #include <optional>
 
 #include "seakeeping/incident_wave.hpp"
@@ -71,9 +72,17 @@ class WaveLoadSolver {
   UnsteadyDomain domain_;
   Vec3 propeller_m_;
   real wetted_surface_m2_ = 0;
-  /// rho int (s . a_g) N dS (steady_pressure_gradient_load): its surge and sway columns are
-  /// minus the force of V . grad psi, the moved steady flow's convective pressure.
-  Mat6 moved_flow_convective_force_ = Mat6::Zero();
+  /// Surge and sway as the moved steady flow psi = d phi_s / dx_j (TranslationModes): what
+  /// every solve needs of psi, computed once per speed.
+  struct MovedSteadyFlow {
+    std::vector<real> hull_psi, hull_convective;  ///< psi and V . grad psi = (H V)_j per hull panel
+    std::vector<real> surface_psi, surface_l1;    ///< psi and L1 psi = B psi + 2 V . grad psi per surface point
+    Vec6 convective_force = Vec6::Zero();         ///< -int rho (H V)_j N dS, the restoring's rule
+  };
+  std::array<MovedSteadyFlow, 2> moved_;  ///< surge, sway; empty with TranslationModes::hull_hessian
+  bool moved_steady_flow(int mode) const {
+    return domain_.translation_modes == TranslationModes::moved_steady_flow && (mode == 0 || mode == 1);
+  }
   UnsteadyOperator symmetric_;
   std::optional<UnsteadyOperator> antisymmetric_;
   /// d/dx at the propeller of each unit source of the symmetric (or whole-domain) class:

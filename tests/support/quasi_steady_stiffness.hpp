@@ -120,12 +120,14 @@ inline SteadySolution free_floating_equilibrium(const SteadyProblem& problem, co
   return equilibrium;
 }
 
-/// The wave loads in head seas at omega_e sqrt(L/g) = 1e-3: the zero-frequency limit (the
-/// added-mass part of the radiation force is then 1e-6 of the rest).
-inline WaveLoads zero_frequency_loads(const UnsteadyDomain& domain, real length_m, bool keep_hull_pressure = false) {
-  WaveLoadSolver solver(domain, false, Vec3::Zero());
+/// The wave loads at omega_e sqrt(L/g) = 1e-3: the zero-frequency limit (the added-mass
+/// part of the radiation force is then 1e-6 of the rest). In head seas by default; an
+/// oblique heading solves the antisymmetric class (sway, roll, yaw) too.
+inline WaveLoads zero_frequency_loads(const UnsteadyDomain& domain, real length_m, bool keep_hull_pressure = false,
+                                      real heading_rad = M_PI) {
+  WaveLoadSolver solver(domain, std::abs(std::sin(heading_rad)) > 1e-9, Vec3::Zero());
   const real omega = 1e-3 * std::sqrt(domain.g / length_m);
-  return solver.solve(IncidentWave{omega, M_PI, domain.g}, keep_hull_pressure);
+  return solver.solve(IncidentWave{omega, heading_rad, domain.g}, keep_hull_pressure);
 }
 
 /// Both sides for one ship and grid. `options` the steady options (grid, tolerance); the

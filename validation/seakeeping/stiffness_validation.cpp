@@ -103,56 +103,43 @@ int scan_trim(const Level& level) {
   return 0;
 }
 
-/// Both forms of the surge and sway problems (TranslationModes) at omega_e -> 0 in
-/// bow-quartering seas: their hull potential against -d Phi / dx_j, and their radiation
-/// force against the restoring's pressure part rho int a_j N dS, which it must cancel.
-/// Then the roll stiffness's parts, which no independent figure checks.
-void translation_forms(const UnsteadyDomain& equilibrium_domain, real length_m) {
+constexpr real bow_quartering_rad = 150 * M_PI / 180;  // so that both symmetry classes are solved
+
+/// One form of the surge and sway problems (TranslationModes) at omega_e -> 0, from its
+/// `loads` (bow-quartering seas, hull potential kept): its hull potential against
+/// -d Phi / dx_j, and its radiation force against the restoring's pressure part `pressure`
+/// (rho int a_j N dS), which it must cancel.
+void print_translation_form(const UnsteadyDomain& domain, const WaveLoads& loads, const Mat6& pressure) {
   const char* names[] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
-  const Mat6 pressure = steady_pressure_gradient_load(equilibrium_domain);
-  UnsteadyDomain still = equilibrium_domain;
-  for (HullBaseFlow& f : still.hull_flow) f.velocity.setZero();
-  const Mat6 gravity = steady_pressure_gradient_load(still);
-  const real omega = 1e-3 * std::sqrt(equilibrium_domain.g / length_m);
-  for (const TranslationModes form : {TranslationModes::moved_steady_flow, TranslationModes::hull_hessian}) {
-    UnsteadyDomain domain = equilibrium_domain;
-    domain.translation_modes = form;
-    WaveLoadSolver solver(domain, true, Vec3::Zero());
-    const WaveLoads loads = solver.solve(IncidentWave{omega, 150 * M_PI / 180, domain.g}, true);
-    const Mat6 radiation = loads.radiation_force.real();
-    std::cout << fmt::format("  {} (omega_e -> 0, 150 deg):\n", form == TranslationModes::moved_steady_flow
-                                                                    ? "surge and sway as the moved steady flow (the run's)"
-                                                                    : "surge and sway from the hull Hessian's m-terms");
-    const Index n = domain.hull.panel_count();
-    for (int mode : {0, 1}) {
-      // The hull potential against -d Phi / dx_j, each less its area-weighted mean (the
-      // potential's constant is free).
-      real mean_exact = 0, mean_got = 0, area_sum = 0;
-      for (Index i = 0; i < n; ++i) {
-        const real area = domain.hull.areas()[size_t(i)];
-        mean_exact -= area * domain.hull_flow[size_t(i)].velocity(mode);
-        mean_got += area * loads.hull_potential(i, mode).real();
-        area_sum += area;
-      }
-      real miss = 0, size = 0;
-      for (Index i = 0; i < n; ++i) {
-        const real area = domain.hull.areas()[size_t(i)];
-        const real exact = -domain.hull_flow[size_t(i)].velocity(mode) - mean_exact / area_sum;
-        const real got = loads.hull_potential(i, mode).real() - mean_got / area_sum;
-        miss += area * (got - exact) * (got - exact);
-        size += area * exact * exact;
-      }
-      std::cout << fmt::format("    {}: hull potential misses -d Phi/d{} by {:.3f} of its rms; per unit {}:\n", names[mode],
-                               mode == 0 ? "x" : "y", std::sqrt(miss / size), names[mode]);
-      for (int row : mode == 0 ? std::vector<int>{0, 2, 4} : std::vector<int>{1, 3, 5})
-        std::cout << fmt::format("      {} row: radiation {:+.4e}, restoring's pressure part {:+.4e}, sum (zero exactly) {:+.4e}\n",
-                                 names[row], radiation(row, mode), pressure(row, mode),
-                                 radiation(row, mode) + pressure(row, mode));
+  const Mat6 radiation = loads.radiation_force.real();
+  std::cout << fmt::format("  {} (omega_e -> 0, 150 deg):\n", domain.translation_modes == TranslationModes::moved_steady_flow
+                                                                  ? "surge and sway as the moved steady flow (the run's)"
+                                                                  : "surge and sway from the hull Hessian's m-terms");
+  const Index n = domain.hull.panel_count();
+  for (int mode : {0, 1}) {
+    // The hull potential against -d Phi / dx_j, each less its area-weighted mean (the
+    // potential's constant is free).
+    real mean_exact = 0, mean_got = 0, area_sum = 0;
+    for (Index i = 0; i < n; ++i) {
+      const real area = domain.hull.areas()[size_t(i)];
+      mean_exact -= area * domain.hull_flow[size_t(i)].velocity(mode);
+      mean_got += area * loads.hull_potential(i, mode).real();
+      area_sum += area;
     }
-    if (form == TranslationModes::moved_steady_flow)
-      std::cout << fmt::format("    roll stiffness: restoring's pressure part {:+.4e} N m/rad, of which speed {:+.4e}; "
-                               "radiation {:+.4e}\n",
-                               pressure(3, 3), pressure(3, 3) - gravity(3, 3), radiation(3, 3));
+    real miss = 0, size = 0;
+    for (Index i = 0; i < n; ++i) {
+      const real area = domain.hull.areas()[size_t(i)];
+      const real exact = -domain.hull_flow[size_t(i)].velocity(mode) - mean_exact / area_sum;
+      const real got = loads.hull_potential(i, mode).real() - mean_got / area_sum;
+      miss += area * (got - exact) * (got - exact);
+      size += area * exact * exact;
+    }
+    std::cout << fmt::format("    {}: hull potential misses -d Phi/d{} by {:.3f} of its rms; per unit {}:\n", names[mode],
+                             mode == 0 ? "x" : "y", std::sqrt(miss / size), names[mode]);
+    for (int row : mode == 0 ? std::vector<int>{0, 2, 4} : std::vector<int>{1, 3, 5})
+      std::cout << fmt::format("      {} row: radiation {:+.4e}, restoring's pressure part {:+.4e}, sum (zero exactly) {:+.4e}\n",
+                               names[row], radiation(row, mode), pressure(row, mode),
+                               radiation(row, mode) + pressure(row, mode));
   }
 }
 
@@ -195,7 +182,7 @@ int translation(const Level& level) {
                            "{} of {} points above 10 %\n",
                            residual_sum / scale_sum, above, domain.surface_points.size());
 
-  const WaveLoads loads = testing::zero_frequency_loads(domain, problem.length_m, true);
+  const WaveLoads loads = testing::zero_frequency_loads(domain, problem.length_m, true, bow_quartering_rad);
   const Index n = domain.hull.panel_count();
   real x_min = 1e300, x_max = -1e300;
   for (const Vec3& c : domain.hull.centroids()) {
@@ -243,7 +230,20 @@ int translation(const Level& level) {
                              "the fitted a_x less the sources' {:+.3e})\n",
                              x_min + b * (x_max - x_min) / bands, x_min + (b + 1) * (x_max - x_min) / bands,
                              force[size_t(b)], size[size_t(b)], uncertainty[size_t(b)]);
-  translation_forms(steady_domain(equilibrium), problem.length_m);
+
+  // Both forms side by side, then the roll stiffness's parts, which no independent figure
+  // checks.
+  const UnsteadyDomain moved_domain = steady_domain(equilibrium);
+  const WaveLoads moved = testing::zero_frequency_loads(moved_domain, problem.length_m, true, bow_quartering_rad);
+  const Mat6 pressure = steady_pressure_gradient_load(moved_domain);
+  print_translation_form(moved_domain, moved, pressure);
+  UnsteadyDomain still = moved_domain;
+  for (HullBaseFlow& f : still.hull_flow) f.velocity.setZero();
+  std::cout << fmt::format("    roll stiffness: restoring's pressure part {:+.4e} N m/rad, of which speed {:+.4e}; "
+                           "radiation {:+.4e}\n",
+                           pressure(3, 3), pressure(3, 3) - steady_pressure_gradient_load(still)(3, 3),
+                           moved.radiation_force(3, 3).real());
+  print_translation_form(domain, loads, pressure);
   return 0;
 }
 
