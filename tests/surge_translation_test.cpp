@@ -2,7 +2,7 @@
 // the body along x or y moves its steady flow, so phi_j = -d phi / dx_j solves the Neumann
 // problem with the m-term m_j = -(H n)_j, and on the hull V . grad phi_j = -a_j (a = H V).
 // This is the hull's part of the translation check of docs/validation.md sec. 5.3b: solved
-// with the hull Hessian's m-terms (TranslationModes::hull_hessian) the full problem misses
+// with the hull Hessian's m-terms (RadiationSteadyFlow::hull_hessian) the full problem misses
 // it on the Wigley III, which is why the run takes the moved steady flow instead
 // (translation_invariance_test).
 //

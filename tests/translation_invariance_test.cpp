@@ -3,14 +3,14 @@
 // the zero-frequency surge and sway problems must then cancel the restoring's pressure part
 // rho int a_j N dS (method.md sec. 4.6: -rho s . a_g with s = e_j) in every row.
 //
-// With the m-terms of the hull Hessian in the hull condition (TranslationModes::hull_hessian,
+// With the m-terms of the hull Hessian in the hull condition (RadiationSteadyFlow::hull_hessian,
 // method.md sec. 4.4 as written) the linear model misses this on Journee's Wigley III at
 // Fn 0.3 by more than the term itself: per unit sway a sway force of -633 N/m where the parts
 // are -457 (restoring) and -175 (radiation), the same sign. So the model had a sway stiffness
 // that does not exist. The hull Hessian is not known well enough for it: at the hull's sharp
 // edges the flow is singular, and on a classic Wigley's double body the sway problem misses
 // its own moved flow by 0.83-0.95 (surge_translation_test). The default,
-// TranslationModes::moved_steady_flow, takes phi_j = -d phi_s / dx_j + chi_j and meets it:
+// RadiationSteadyFlow::moved_translations, takes phi_j = -d phi_s / dx_j + chi_j and meets it:
 // the largest row of the sum is 8.9e-7 of the largest part, the added-mass part left at
 // omega_e sqrt(L/g) = 1e-3 (of order omega_e^2). Asserted: below 1e-5, and the Hessian form
 // above half (1.38), so that the test still shows what the default removes.
@@ -58,7 +58,7 @@ TEST(TranslationInvariance, ZeroFrequencySurgeAndSwayChangeNoForce) {
   UnsteadyDomain domain = steady_domain(steady);
 
   const real moved = translation_miss(domain, wigley.problem.length_m, "Wigley III, Fn 0.3, the moved steady flow");
-  domain.translation_modes = TranslationModes::hull_hessian;
+  domain.radiation_steady_flow = RadiationSteadyFlow::hull_hessian;
   const real hessian = translation_miss(domain, wigley.problem.length_m, "the same with the hull Hessian's m-terms");
   std::cout << fmt::format("largest row of the sum over the largest restoring: {:.2e} (moved steady flow), "
                            "{:.3f} (hull Hessian)\n",

@@ -29,17 +29,11 @@ void add_triangle(Mat6& r, const std::array<Vec3, 3>& t, const Vec3& panel_norma
   }
 }
 
-}  // namespace
-
-Vec3 steady_acceleration_minus_gravity(const HullBaseFlow& base, real g) {
-  return base.hessian * base.velocity + Vec3(0, 0, g);
-}
-
-Mat6 steady_pressure_gradient_load(const UnsteadyDomain& d) {
+Mat6 load_of_acceleration(const UnsteadyDomain& d, real g) {
   Mat6 r = Mat6::Zero();
   for (Index i = 0; i < d.hull.panel_count(); ++i) {
     const Vec3& n = d.hull.normals()[size_t(i)];
-    const Vec3 a = steady_acceleration_minus_gravity(d.hull_flow[size_t(i)], d.g);
+    const Vec3 a = steady_acceleration_minus_gravity(d.hull_flow[size_t(i)], g);
     for (const auto& t : d.hull.triangles(i)) {
       add_triangle(r, t, n, a, d.rho);
       if (d.half_domain)
@@ -49,5 +43,15 @@ Mat6 steady_pressure_gradient_load(const UnsteadyDomain& d) {
   }
   return r;
 }
+
+}  // namespace
+
+Vec3 steady_acceleration_minus_gravity(const HullBaseFlow& base, real g) {
+  return base.hessian * base.velocity + Vec3(0, 0, g);
+}
+
+Mat6 steady_pressure_gradient_load(const UnsteadyDomain& d) { return load_of_acceleration(d, d.g); }
+
+Mat6 steady_convective_acceleration_load(const UnsteadyDomain& d) { return load_of_acceleration(d, 0.0); }
 
 }  // namespace seakeep

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -37,6 +38,15 @@ Mat3 mirror_tensor(const Mat3& h) {
   return s * h * s;
 }
 
+/// T_ijk mirrored in y: each y index changes the sign (order xxx, xxy, xxz, xyy, xyz,
+/// xzz, yyy, yyz, yzz, zzz).
+ThirdDerivatives mirror_third(const ThirdDerivatives& t) {
+  static constexpr std::array<real, 10> sign{1, -1, 1, 1, -1, 1, -1, 1, -1, 1};
+  ThirdDerivatives m;
+  for (size_t c = 0; c < t.size(); ++c) m[c] = sign[c] * t[c];
+  return m;
+}
+
 }  // namespace
 
 UnsteadyDomain classical_domain(const SteadyProblem& problem, const SteadyOptions& options) {
@@ -61,7 +71,7 @@ UnsteadyDomain classical_domain(const SteadyProblem& problem, const SteadyOption
   const std::vector<real> flat(size_t(d.grid.size()), 0.0);
   d.surface_points = d.grid.collocation_points(flat);
   d.source_points = d.grid.source_points(flat);
-  d.surface_flow.assign(d.surface_points.size(), FreeSurfaceBaseFlow{Vec3(-problem.speed_m_s, 0, 0), Mat3::Zero(), 0});
+  d.surface_flow.assign(d.surface_points.size(), FreeSurfaceBaseFlow{Vec3(-problem.speed_m_s, 0, 0), Mat3::Zero(), 0, {}});
   integrate_steady_pressure(d);
   return d;
 }
@@ -157,6 +167,7 @@ UnsteadyDomain steady_domain(const SteadySolution& steady, real hull_offset_frac
     FreeSurfaceBaseFlow b;
     b.velocity = f.gradient;
     b.hessian = f.hessian;
+    b.third = f.third;
     b.b = steady_b_coefficient(combined_condition_z_derivative(f.gradient, f.hessian, f.third, g), f.gradient,
                                f.hessian, g);
     d.surface_flow.push_back(b);
@@ -176,7 +187,7 @@ UnsteadyDomain whole_domain(const UnsteadyDomain& half) {
     d.surface_points.push_back(mirrored_in_y(half.surface_points[i]));
     d.source_points.push_back(mirrored_in_y(half.source_points[i]));
     const FreeSurfaceBaseFlow& f = half.surface_flow[i];
-    d.surface_flow.push_back({mirrored_in_y(f.velocity), mirror_tensor(f.hessian), f.b});
+    d.surface_flow.push_back({mirrored_in_y(f.velocity), mirror_tensor(f.hessian), f.b, mirror_third(f.third)});
   }
   return d;
 }

@@ -22,19 +22,24 @@ struct HullBaseFlow {
   real pressure_Pa = 0;  ///< p0 = rho (U^2/2 - |grad Phi|^2/2 - g z)
 };
 
-/// How the surge and sway radiation problems take in the steady flow.
-enum class TranslationModes : std::uint8_t {
-  /// phi_j = -d phi_s / dx_j + chi_j (j = 1, 2; phi_s = Phi + U x the steady disturbance):
-  /// moved along x or y the steady flow is the same flow, so -d phi_s / dx_j meets the
-  /// m-term hull condition and, at omega_e = 0, the free-surface condition exactly.
-  /// chi_j carries the rest: d chi / dn = i omega_e n_j on the hull and, on the surface,
-  /// the parts of L(omega_e) that -d phi_s / dx_j does not meet, (i omega_e L1 - omega_e^2 L2)
-  /// d phi_s / dx_j. Only the steady velocity and, on the surface, its Hessian enter; the
-  /// hull Hessian drops out, with its errors at the hull's sharp edges, and a surge or sway
-  /// at omega_e -> 0 changes no force (docs/theory.md sec. 3.4a).
-  moved_steady_flow,
-  /// The m-terms -(H n)_j of the hull Hessian in the hull condition, as for the other
-  /// modes (method.md sec. 4.4 as written); kept for the check that shows why not.
+/// How the radiation problems take in the steady flow.
+enum class RadiationSteadyFlow : std::uint8_t {
+  /// phi_j = -psi_j + chi_j for all six modes, psi_j = s_j . grad phi_s the steady flow
+  /// carried along by the motion (phi_s = Phi + U x the steady disturbance, s_j the
+  /// displacement field of mode j; seakeeping/moved_steady_flow.hpp). psi_j meets the
+  /// disturbance's part of the m-term hull condition exactly, so chi_j has
+  /// d chi / dn = i omega_e n_j + m_j(uniform stream) on the hull: the hull Hessian drops out,
+  /// with its errors at the hull's sharp edges. On the surface chi_j meets
+  /// L(omega_e) chi_j = L(omega_e) psi_j, which takes the steady flow's third derivatives
+  /// there; for surge and sway L0 psi_j = 0 exactly (moved along x or y the steady flow is
+  /// the same flow), and that part is left out, so a surge or sway at omega_e -> 0
+  /// changes no force (docs/theory.md sec. 3.4a).
+  moved_all_modes,
+  /// The same for surge and sway only; heave and the rotations take the m-terms of the
+  /// hull Hessian (method.md sec. 4.4 as written).
+  moved_translations,
+  /// The m-terms of the hull Hessian for every mode (method.md sec. 4.4 as written);
+  /// kept for the check that shows why not.
   hull_hessian,
 };
 
@@ -57,7 +62,7 @@ struct UnsteadyDomain {
   Vec3 steady_moment_N_m = Vec3::Zero();  ///< -int p0 (x cross n) dS, about the origin
   /// Hull panels whose Hessian is the sources' own off the panel (steady_domain).
   Index hull_hessian_off_surface_panels = 0;
-  TranslationModes translation_modes = TranslationModes::moved_steady_flow;
+  RadiationSteadyFlow radiation_steady_flow = RadiationSteadyFlow::moved_translations;
 };
 
 /// The classical variant (method.md sec. 6): Phi = -U x, flat surface z = 0, the hull at

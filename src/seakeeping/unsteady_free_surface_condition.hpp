@@ -5,15 +5,18 @@
 #include <array>
 
 #include "core/types.hpp"
+#include "kernels/influence.hpp"
 
 namespace seakeep {
 
 /// The steady (base) flow at one point of the steady wave surface: velocity V = grad Phi
-/// (stream included), Hessian H of Phi, and B = -(1 / a_g,z) d/dz (grad Phi . a_g).
+/// (stream included), Hessian H of Phi, and B = -(1 / a_g,z) d/dz (grad Phi . a_g); the
+/// third derivatives of Phi for the moved steady flow (seakeeping/moved_steady_flow.hpp).
 struct FreeSurfaceBaseFlow {
   Vec3 velocity = Vec3::Zero();
   Mat3 hessian = Mat3::Zero();
   real b = 0;
+  ThirdDerivatives third{};
 };
 
 /// Coefficients of one collocation point's condition on an unsteady potential phi:

@@ -8,6 +8,7 @@
 #include "bem/double_body.hpp"  // m_terms (method.md sec. 4.4)
 #include "core/memory_budget.hpp"
 #include "core/stopwatch.hpp"
+#include "seakeeping/moved_steady_flow.hpp"
 #include "seakeeping/rigid_body_modes.hpp"
 #include "seakeeping/steady_pressure_gradient_load.hpp"
 
@@ -33,11 +34,6 @@ struct SymmetryClass {
 };
 
 
-/// d phi_s / dx_j of the steady disturbance phi_s = Phi + U x, from the velocity V = grad Phi.
-real steady_disturbance_derivative(const Vec3& velocity, int mode, real speed_m_s) {
-  return velocity(mode) + (mode == 0 ? speed_m_s : 0.0);
-}
-
 }  // namespace
 
 real encounter_tau(real omega_e, real speed_m_s, real g) { return omega_e * speed_m_s / g; }
@@ -56,31 +52,42 @@ WaveLoadSolver::WaveLoadSolver(UnsteadyDomain domain, bool antisymmetric, Vec3 p
                    "use fewer free-surface cells (steady.free_surface) or hull panels (numerics.hull_panels)");
   }
   for (Index i = 0; i < domain_.hull.panel_count(); ++i) wetted_surface_m2_ += domain_.hull.areas()[size_t(i)];
-  if (domain_.translation_modes == TranslationModes::moved_steady_flow) {
-    // psi_j = d phi_s / dx_j and what the solves need of it, once per speed: on the hull
-    // psi and V . grad psi = (H V)_j; on the surface psi and L1 psi = B psi + 2 V . grad psi
-    // (grad psi = H e_j); the force of V . grad psi by the restoring's rule.
-    const Mat6 pressure_gradient_load = steady_pressure_gradient_load(domain_);
-    for (int mode : {0, 1}) {
-      MovedSteadyFlow& m = moved_[size_t(mode)];
-      for (const HullBaseFlow& b : domain_.hull_flow) {
-        m.hull_psi.push_back(steady_disturbance_derivative(b.velocity, mode, domain_.speed_m_s));
-        m.hull_convective.push_back((b.hessian * b.velocity)(mode));
-      }
-      for (const FreeSurfaceBaseFlow& b : domain_.surface_flow) {
-        const real psi = steady_disturbance_derivative(b.velocity, mode, domain_.speed_m_s);
-        m.surface_psi.push_back(psi);
-        m.surface_l1.push_back(b.b * psi + 2 * (b.hessian * b.velocity)(mode));
-      }
-      m.convective_force = -pressure_gradient_load.col(mode);
-    }
-  }
   if (domain_.half_domain) {
     wetted_surface_m2_ *= 2;
     symmetric_ = assemble_unsteady_operator(domain_, ImageSystem::symmetric_in_y());
     if (antisymmetric) antisymmetric_ = assemble_unsteady_operator(domain_, ImageSystem::antisymmetric_in_y());
   } else {
     symmetric_ = assemble_unsteady_operator(domain_, ImageSystem::none());
+  }
+  const RadiationSteadyFlow form = domain_.radiation_steady_flow;
+  if (form != RadiationSteadyFlow::hull_hessian) {
+    // psi_j and what the solves need of it, once per speed: on the hull psi and
+    // V . grad psi; on the surface L0, L1 and L2 of psi; the load of the steady
+    // acceleration s . H V by the restoring's rule.
+    const Mat6 acceleration_load = steady_convective_acceleration_load(domain_);
+    const int modes = form == RadiationSteadyFlow::moved_all_modes ? 6 : 2;
+    for (int mode = 0; mode < modes; ++mode) {
+      MovedSteadyFlow& m = moved_[size_t(mode)].emplace();
+      for (size_t k = 0; k < domain_.hull_flow.size(); ++k) {
+        const HullBaseFlow& b = domain_.hull_flow[k];
+        const Vec3& x = symmetric_.hull_points[k];
+        const MovedSteadyFlowField f = moved_steady_flow_field(mode, x, b.velocity, b.hessian, {}, domain_.speed_m_s);
+        const MovedSteadyFlowConvection c = moved_steady_flow_convection(mode, x, b.velocity, b.hessian, domain_.speed_m_s);
+        m.hull_psi.push_back(f.value);
+        m.hull_convective.push_back(c.acceleration + c.rotation);
+        m.hull_rotation.push_back(c.rotation);
+      }
+      for (size_t r = 0; r < domain_.surface_flow.size(); ++r) {
+        const FreeSurfaceBaseFlow& b = domain_.surface_flow[r];
+        const MovedSteadyFlowField f =
+            moved_steady_flow_field(mode, domain_.surface_points[r], b.velocity, b.hessian, b.third, domain_.speed_m_s);
+        const std::array<real, 3> parts = symmetric_.conditions[r].parts(f.value, f.gradient, f.hessian);
+        m.surface_l0.push_back(mode < 2 ? 0.0 : parts[0]);
+        m.surface_l1.push_back(parts[1]);
+        m.surface_psi.push_back(parts[2]);
+      }
+      m.acceleration_force = -acceleration_load.col(mode);
+    }
   }
   const PanelSources hull(domain_.hull, symmetric_.images);
   const PointSources surface(domain_.source_points, symmetric_.images);
@@ -169,9 +176,13 @@ WaveLoads WaveLoadSolver::solve(const IncidentWave& wave, bool keep_hull_pressur
       const Vec3& n = op.hull_normals[size_t(k)];
       const Vec6 normal = generalised_normal(x, n);
       const Vec6 m = m_terms(x, n, d.hull_flow[size_t(k)].velocity, d.hull_flow[size_t(k)].hessian);
+      // The moved steady flow meets the disturbance's part of the m-terms; chi keeps the
+      // uniform stream's (zero for the translations).
+      const Vec6 stream_m = m_terms(x, n, Vec3(-U, 0, 0), Mat3::Zero());
       for (size_t j = 0; j < c.modes.size(); ++j) {
         const int mode = c.modes[j];
-        rhs(k, Index(j)) = i * omega_e * normal[mode] + (moved_steady_flow(mode) ? 0.0 : m[mode]);
+        const real m_term = moved_steady_flow(mode) ? stream_m[mode] : m[mode];
+        rhs(k, Index(j)) = i * omega_e * normal[mode] + m_term;
       }
       rhs(k, columns - 1) = -n.cast<complex>().dot(wave.gradient(x, c.part));
     }
@@ -180,14 +191,14 @@ WaveLoads WaveLoadSolver::solve(const IncidentWave& wave, bool keep_hull_pressur
       rhs(nh + r, columns - 1) = -op.conditions[size_t(r)].apply(
           omega_e, wave.potential(x, c.part), wave.gradient(x, c.part), wave.hessian(x, c.part));
     }
-    // Surge and sway as the moved steady flow psi = d phi_s / dx_j: chi = phi_j + psi must
-    // meet L(omega_e) chi = L(omega_e) psi. L0 psi = 0 exactly (the steady flow moved is a
-    // steady flow), so the right-hand side is (i omega_e L1 - omega_e^2 L2) psi.
+    // The moved steady flow: chi_j = phi_j + psi_j must meet L(omega_e) chi = L(omega_e) psi
+    // (L0 psi = 0 for surge and sway: the steady flow moved is a steady flow).
     for (size_t j = 0; j < c.modes.size(); ++j) {
       if (!moved_steady_flow(c.modes[j])) continue;
-      const MovedSteadyFlow& m = moved_[size_t(c.modes[j])];
+      const MovedSteadyFlow& m = *moved_[size_t(c.modes[j])];
       for (Index r = 0; r < op.surface_count; ++r)
-        rhs(nh + r, Index(j)) = i * omega_e * m.surface_l1[size_t(r)] - omega_e * omega_e * m.surface_psi[size_t(r)];
+        rhs(nh + r, Index(j)) = m.surface_l0[size_t(r)] + i * omega_e * m.surface_l1[size_t(r)] -
+                                omega_e * omega_e * m.surface_psi[size_t(r)];
     }
     const ComplexMatrix strengths = lu.solve(rhs);
     system_ = std::move(lu).release();
@@ -197,20 +208,24 @@ WaveLoads WaveLoadSolver::solve(const IncidentWave& wave, bool keep_hull_pressur
     // Pressure at the hull points, -rho (i omega_e phi + V . grad phi), per column.
     ComplexMatrix potential = real_times(op.hull_potential_t.transpose(), strengths);
     const ComplexMatrix convective = real_times(op.hull_convective_t.transpose(), strengths);
-    // phi_j = chi - psi on the hull. The pressure -rho V . grad (-psi) = rho a_j is left out
-    // of `pressure`: its force is taken by the restoring's own rule (convective_force), so
-    // that the two cancel exactly as omega_e -> 0 (a surge or sway then changes no force);
-    // the hull pressure returned includes it.
+    // phi_j = chi - psi on the hull. Of the pressure -rho V . grad (-psi), the part
+    // rho s . (H V) is left out of `pressure`: its force is taken by the restoring's own
+    // rule (acceleration_force), so that for surge and sway the two cancel exactly as
+    // omega_e -> 0 (a surge or sway then changes no force). The hull pressure returned
+    // includes it.
     const MovedSteadyFlow* moved_column[6] = {};
     for (size_t j = 0; j < c.modes.size(); ++j) {
       if (!moved_steady_flow(c.modes[j])) continue;
-      moved_column[j] = &moved_[size_t(c.modes[j])];
+      moved_column[j] = &*moved_[size_t(c.modes[j])];
       for (Index k = 0; k < nh; ++k) potential(k, Index(j)) -= moved_column[j]->hull_psi[size_t(k)];
     }
-    const ComplexMatrix pressure = -rho * (i * omega_e * potential + convective);
+    ComplexMatrix pressure = -rho * (i * omega_e * potential + convective);
+    for (size_t j = 0; j < c.modes.size(); ++j)
+      if (moved_column[j])
+        for (Index k = 0; k < nh; ++k) pressure(k, Index(j)) += rho * moved_column[j]->hull_rotation[size_t(k)];
     for (Index col = 0; col < columns; ++col) {
       const MovedSteadyFlow* moved = col < columns - 1 ? moved_column[col] : nullptr;
-      Vec6c force = moved ? Vec6c(moved->convective_force.cast<complex>()) : Vec6c::Zero();
+      Vec6c force = moved ? Vec6c(moved->acceleration_force.cast<complex>()) : Vec6c::Zero();
       for (Index k = 0; k < nh; ++k) {
         const Vec3& x = op.hull_points[size_t(k)];
         const Vec3& n = op.hull_normals[size_t(k)];
@@ -228,7 +243,8 @@ WaveLoads WaveLoadSolver::solve(const IncidentWave& wave, bool keep_hull_pressur
         // The mirror image carries the class's parity; the two diffraction classes add.
         const Index target = col < columns - 1 ? Index(c.modes[size_t(col)]) : diffraction_pressure_column;
         for (Index k = 0; k < nh; ++k) {
-          const complex p = pressure(k, col) + (moved ? rho * moved->hull_convective[size_t(k)] : 0.0);
+          const complex p =
+              pressure(k, col) + (moved ? rho * (moved->hull_convective[size_t(k)] - moved->hull_rotation[size_t(k)]) : 0.0);
           out.hull_pressure(k, target) += p;
           out.hull_potential(k, target) += potential(k, col);
           if (c.parity != 0) {

@@ -72,17 +72,19 @@ class WaveLoadSolver {
   UnsteadyDomain domain_;
   Vec3 propeller_m_;
   real wetted_surface_m2_ = 0;
-  /// Surge and sway as the moved steady flow psi = d phi_s / dx_j (TranslationModes): what
-  /// every solve needs of psi, computed once per speed.
+  /// The modes solved as the moved steady flow psi_j plus chi_j (RadiationSteadyFlow):
+  /// what every solve needs of psi_j, computed once per speed.
   struct MovedSteadyFlow {
-    std::vector<real> hull_psi, hull_convective;  ///< psi and V . grad psi = (H V)_j per hull panel
-    std::vector<real> surface_psi, surface_l1;    ///< psi and L1 psi = B psi + 2 V . grad psi per surface point
-    Vec6 convective_force = Vec6::Zero();         ///< -int rho (H V)_j N dS, the restoring's rule
+    std::vector<real> hull_psi;            ///< psi per hull panel
+    std::vector<real> hull_convective;     ///< V . grad psi per hull panel
+    std::vector<real> hull_rotation;       ///< its part (S V) . w, integrated panel by panel
+    std::vector<real> surface_l0;          ///< L0 psi per surface point (zero for surge and sway)
+    std::vector<real> surface_psi, surface_l1;  ///< psi and L1 psi = B psi + 2 V . grad psi
+    /// -rho int (s . H V) N dS by the restoring's rule (steady_convective_acceleration_load)
+    Vec6 acceleration_force = Vec6::Zero();
   };
-  std::array<MovedSteadyFlow, 2> moved_;  ///< surge, sway; empty with TranslationModes::hull_hessian
-  bool moved_steady_flow(int mode) const {
-    return domain_.translation_modes == TranslationModes::moved_steady_flow && (mode == 0 || mode == 1);
-  }
+  std::array<std::optional<MovedSteadyFlow>, 6> moved_;  ///< per mode; empty where the m-terms are used
+  bool moved_steady_flow(int mode) const { return moved_[size_t(mode)].has_value(); }
   UnsteadyOperator symmetric_;
   std::optional<UnsteadyOperator> antisymmetric_;
   /// d/dx at the propeller of each unit source of the symmetric (or whole-domain) class:

@@ -40,6 +40,9 @@ struct QuasiSteadyStiffness {
   /// speed effect, the part this comparison checks.
   StiffnessBlock gravity;
   StiffnessBlock radiation;  ///< the radiation part of `linear`
+  /// `linear` with every mode's radiation as the moved steady flow
+  /// (RadiationSteadyFlow::moved_all_modes), when asked for; otherwise zero.
+  StiffnessBlock linear_moved_all = StiffnessBlock::Zero();
   /// The linear model's heave force and pitch moment per unit surge displacement: zero for
   /// the exact problem (the steady flow does not change when the ship is moved along x).
   Vec2 surge_column = Vec2::Zero();
@@ -51,6 +54,9 @@ struct QuasiSteadyStiffness {
   /// (linear - steady) / (steady - gravity): the error of the linear model's speed effect.
   real speed_effect_error(int row, int column) const {
     return (linear(row, column) - steady(row, column)) / (steady(row, column) - gravity(row, column));
+  }
+  real speed_effect_error_moved_all(int row, int column) const {
+    return (linear_moved_all(row, column) - steady(row, column)) / (steady(row, column) - gravity(row, column));
   }
 };
 
@@ -131,9 +137,11 @@ inline WaveLoads zero_frequency_loads(const UnsteadyDomain& domain, real length_
 }
 
 /// Both sides for one ship and grid. `options` the steady options (grid, tolerance); the
-/// steps are `step` Lpp in sinkage and `step` rad in trim.
+/// steps are `step` Lpp in sinkage and `step` rad in trim. `moved_all_modes`: the linear
+/// side also with RadiationSteadyFlow::moved_all_modes (linear_moved_all).
 inline QuasiSteadyStiffness quasi_steady_stiffness(const SteadyProblem& problem, const MassProperties& body,
-                                                   const SteadyOptions& options, real step = 1e-3) {
+                                                   const SteadyOptions& options, real step = 1e-3,
+                                                   bool moved_all_modes = false) {
   using namespace detail;
   QuasiSteadyStiffness out;
   const SteadySolution equilibrium = free_floating_equilibrium(problem, options);
@@ -158,6 +166,12 @@ inline QuasiSteadyStiffness quasi_steady_stiffness(const SteadyProblem& problem,
   out.radiation = block_of(radiation, at.sinkage_m);
   const Mat6 linear = radiation + restoring;
   out.surge_column << linear(heave, surge), linear(pitch, surge);
+  if (moved_all_modes) {
+    UnsteadyDomain moved = domain;
+    moved.radiation_steady_flow = RadiationSteadyFlow::moved_all_modes;
+    const Mat6 moved_radiation = zero_frequency_loads(moved, problem.length_m).radiation_force.real();
+    out.linear_moved_all = block_of(moved_radiation + restoring, at.sinkage_m);
+  }
 
   const real d_sinkage = step * problem.length_m, d_trim = step;
   auto held = [&](real ds, real dt) {

@@ -6,6 +6,7 @@
 // Usage: stiffness_validation [OUTPUT_FOLDER] [STEP]
 //        stiffness_validation --scan-trim [wigley]
 //        stiffness_validation --translation
+//        stiffness_validation --moved-all
 // Prints a markdown table of the speed effects (each side's stiffness minus the restoring
 // with the gravity part of a_g alone) and writes OUTPUT_FOLDER/quasi_steady_stiffness.csv
 // (every entry of both sides). STEP: the steady side's steps, in Lpp of sinkage and in rad
@@ -14,11 +15,14 @@
 // step (1 min; `wigley`: the coarsest Wigley III level). --translation: the zero-frequency
 // surge and sway problems against their exact solution, the steady flow moved along x or
 // y, phi_j = -d Phi / dx_j, on the same six grids (2 min): the free-surface condition
-// applied to -d Phi / dx; with the hull Hessian's m-terms (TranslationModes::hull_hessian)
+// applied to -d Phi / dx; with the hull Hessian's m-terms (RadiationSteadyFlow::hull_hessian)
 // the surge pressure -rho V . grad phi_1 + s . grad p0 (zero for the exact solution) in ten
 // bands along the hull; for both forms the hull potentials against -d Phi / dx_j and the
 // radiation force against the restoring's pressure part it must cancel; the roll
-// stiffness's parts.
+// stiffness's parts. --moved-all: the table with a second linear side, every mode's
+// radiation as the moved steady flow (RadiationSteadyFlow::moved_all_modes), and the size
+// of its heave forcing on the surface, L0 psi_3 = -g B, beside the hull and away from it
+// (about 7 min).
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -105,14 +109,14 @@ int scan_trim(const Level& level) {
 
 constexpr real bow_quartering_rad = 150 * M_PI / 180;  // so that both symmetry classes are solved
 
-/// One form of the surge and sway problems (TranslationModes) at omega_e -> 0, from its
+/// One form of the surge and sway problems (RadiationSteadyFlow) at omega_e -> 0, from its
 /// `loads` (bow-quartering seas, hull potential kept): its hull potential against
 /// -d Phi / dx_j, and its radiation force against the restoring's pressure part `pressure`
 /// (rho int a_j N dS), which it must cancel.
 void print_translation_form(const UnsteadyDomain& domain, const WaveLoads& loads, const Mat6& pressure) {
   const char* names[] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
   const Mat6 radiation = loads.radiation_force.real();
-  std::cout << fmt::format("  {} (omega_e -> 0, 150 deg):\n", domain.translation_modes == TranslationModes::moved_steady_flow
+  std::cout << fmt::format("  {} (omega_e -> 0, 150 deg):\n", domain.radiation_steady_flow == RadiationSteadyFlow::moved_translations
                                                                   ? "surge and sway as the moved steady flow (the run's)"
                                                                   : "surge and sway from the hull Hessian's m-terms");
   const Index n = domain.hull.panel_count();
@@ -153,7 +157,7 @@ int translation(const Level& level) {
   // The pointwise figures below are those of the hull Hessian's m-terms: the moved steady
   // flow the run takes meets them by construction.
   UnsteadyDomain domain = steady_domain(equilibrium);
-  domain.translation_modes = TranslationModes::hull_hessian;
+  domain.radiation_steady_flow = RadiationSteadyFlow::hull_hessian;
   std::cout << fmt::format("{}, {} x {} panels, {} cells per wavelength (Kelvin wavelength {:.3g} m):\n", level.label,
                            level.length_panels, level.girth_panels, level.points_per_wavelength,
                            kelvin_wavelength(problem.speed_m_s, problem.g));
@@ -247,8 +251,36 @@ int translation(const Level& level) {
   return 0;
 }
 
-/// The table and CSV over the six grids; `out` empty: the table only.
-int sweep(const fs::path& out, real step) {
+/// L0 psi_3 = -g B, the moved steady flow's heave forcing on the surface: its rms over the
+/// first row of cells along the hull, over the other cells, and its largest value.
+void print_heave_forcing(const SteadyProblem& problem, const SteadyOptions& options) {
+  const UnsteadyDomain d = steady_domain(testing::free_floating_equilibrium(problem, options));
+  real first_sum = 0, rest_sum = 0, largest = 0;
+  int first = 0, rest = 0;
+  const auto [x_stern, x_bow] = std::minmax_element(d.hull.centroids().begin(), d.hull.centroids().end(),
+                                                    [](const Vec3& a, const Vec3& b) { return a.x() < b.x(); });
+  for (int i = 0; i < d.grid.columns(); ++i)
+    for (int j = 0; j < d.grid.rows(); ++j) {
+      const size_t k = size_t(i * d.grid.rows() + j);
+      const real f = problem.g * d.surface_flow[k].b, x = d.surface_points[k].x();
+      largest = std::max(largest, std::abs(f));
+      if (j == 0 && x >= x_stern->x() && x <= x_bow->x()) {
+        first_sum += f * f;
+        ++first;
+      } else {
+        rest_sum += f * f;
+        ++rest;
+      }
+    }
+  std::cerr << fmt::format("  moved steady flow's heave forcing -g B on the surface: rms {:.4g} m/s^2 over the {} cells of the first "
+                           "row along the hull, {:.4g} over the other {}; largest {:.4g}\n",
+                           std::sqrt(first_sum / std::max(first, 1)), first, std::sqrt(rest_sum / std::max(rest, 1)), rest,
+                           largest);
+}
+
+/// The table and CSV over the six grids; `out` empty: the table only. `moved_all_modes`:
+/// the table with the moved steady flow's linear side beside the run's (no CSV).
+int sweep(const fs::path& out, real step, bool moved_all_modes = false) {
   const std::vector<Level> levels = study_levels();
   std::string csv =
       "# The zero-frequency limit of the full variant against the steady solver's derivative (docs/validation.md\n"
@@ -258,15 +290,17 @@ int sweep(const fs::path& out, real step) {
       "# the gravity part of a_g alone; speed_effect_error = (linear - steady) / (steady - gravity_part).\n"
       "hull,length_panels,girth_panels,cells_per_kelvin_wavelength,hull_panels_half,surface_cells_half,row,per_unit,"
       "steady,linear,radiation,gravity_part,speed_effect_error\n";
-  std::cout << "| hull | hull panels / cells per λ | K33 speed effect, steady / linear | K55 | K35 (heave per pitch) "
-               "| K53 (pitch per heave) |\n|---|---|---|---|---|---|\n";
+  std::cout << fmt::format("| hull | hull panels / cells per λ | K33 speed effect, steady / linear{0} | K55 | K35 (heave per pitch) "
+                           "| K53 (pitch per heave) |\n|---|---|---|---|---|---|\n",
+                           moved_all_modes ? " (hull Hessian's m-terms) / linear (moved steady flow, all modes)" : "");
   for (const Level& level : levels) {
     CaseModel model;
     const SteadyProblem problem = problem_at(level, model);
     const SteadyOptions options = options_at(level);
     std::cerr << fmt::format("{}, {} x {} panels, {} cells per wavelength ...\n", level.label, level.length_panels,
                              level.girth_panels, level.points_per_wavelength);
-    const testing::QuasiSteadyStiffness k = testing::quasi_steady_stiffness(problem, model.mass, options, step);
+    const testing::QuasiSteadyStiffness k = testing::quasi_steady_stiffness(problem, model.mass, options, step, moved_all_modes);
+    if (moved_all_modes) print_heave_forcing(problem, options);
     const std::string grid = fmt::format("{} x {} / {}", level.length_panels, level.girth_panels, level.points_per_wavelength);
     if (!k.failure.empty()) {
       std::cout << fmt::format("| {} | {} | a steady solve {} | | | |\n", level.label, grid, k.failure);
@@ -276,8 +310,12 @@ int sweep(const fs::path& out, real step) {
                              "body origin {:.4f} m below the earth origin\n",
                              k.surge_column(0), k.surge_column(1), k.origin_depth_m);
     auto cell = [&](int r, int c) {
-      return fmt::format("{:.4g} / {:.4g} ({:+.1f} %)", k.steady(r, c) - k.gravity(r, c), k.linear(r, c) - k.gravity(r, c),
-                         100 * k.speed_effect_error(r, c));
+      std::string text = fmt::format("{:.4g} / {:.4g} ({:+.1f} %)", k.steady(r, c) - k.gravity(r, c),
+                                     k.linear(r, c) - k.gravity(r, c), 100 * k.speed_effect_error(r, c));
+      if (moved_all_modes)
+        text += fmt::format(" / {:.4g} ({:+.1f} %)", k.linear_moved_all(r, c) - k.gravity(r, c),
+                            100 * k.speed_effect_error_moved_all(r, c));
+      return text;
     };
     std::cout << fmt::format("| {} | {} | {} | {} | {} | {} |\n", level.label, grid, cell(1, 0), cell(2, 1), cell(1, 1),
                              cell(2, 0));
@@ -299,8 +337,8 @@ int sweep(const fs::path& out, real step) {
 
 int main(int argc, char** argv) {
   const std::string first = argc >= 2 ? argv[1] : "";
-  if (argc > 3 || (first == "--translation" && argc != 2)) {
-    std::cerr << "usage: stiffness_validation [OUTPUT_FOLDER] [STEP] | --scan-trim [wigley] | --translation\n";
+  if (argc > 3 || ((first == "--translation" || first == "--moved-all") && argc != 2)) {
+    std::cerr << "usage: stiffness_validation [OUTPUT_FOLDER] [STEP] | --scan-trim [wigley] | --translation | --moved-all\n";
     return 2;
   }
   try {
@@ -309,6 +347,7 @@ int main(int argc, char** argv) {
       for (const Level& level : levels) translation(level);
       return 0;
     }
+    if (first == "--moved-all") return sweep(fs::path(), 1e-3, true);
     // The coarsest Wigley III level, or the S-175's medium one.
     if (first == "--scan-trim") return scan_trim(argc == 3 && std::string(argv[2]) == "wigley" ? levels[0] : levels[4]);
     return sweep(first.empty() ? fs::path() : fs::path(first), argc == 3 ? std::stod(argv[2]) : 1e-3);
