@@ -182,6 +182,27 @@ TEST(case_file, SeakeepingFreeSurfaceStartsFromTheSteadyGrid) {
   EXPECT_DOUBLE_EQ(cf.steady.grid.points_per_wavelength, 18);  // the steady grid is unchanged
 }
 
+// seakeeping.radiation_steady_flow: surge and sway as the moved steady flow unless asked;
+// a name not offered is an error naming the field and the names that are.
+TEST(case_file, RadiationSteadyFlowForm) {
+  EXPECT_EQ(read_text(base_case, "default_form").seakeeping.radiation_steady_flow,
+            RadiationSteadyFlow::moved_translations);
+  EXPECT_EQ(read_text(base_case + "seakeeping:\n  radiation_steady_flow: moved_all_modes\n", "all_modes")
+                .seakeeping.radiation_steady_flow,
+            RadiationSteadyFlow::moved_all_modes);
+  EXPECT_EQ(read_text(base_case + "seakeeping:\n  radiation_steady_flow: hull_hessian\n", "m_terms")
+                .seakeeping.radiation_steady_flow,
+            RadiationSteadyFlow::hull_hessian);
+  try {
+    read_text(base_case + "seakeeping:\n  radiation_steady_flow: moved\n", "bad_form");
+    FAIL() << "an unknown form was accepted";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("seakeeping.radiation_steady_flow"), std::string::npos) << what;
+    EXPECT_NE(what.find("moved_all_modes"), std::string::npos) << what;
+  }
+}
+
 TEST(case_file, MinimalCaseTakesTheDefaults) {
   const CaseFile cf = read_text(R"(name: minimal
 hull: {length_m: 100, draft_m: 5, offsets: {file: hull.csv}}

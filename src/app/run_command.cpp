@@ -39,6 +39,7 @@ int run_seakeeping_command(const RunArguments& arguments) {
   options.surge = spec.seakeeping.surge;
   options.propeller_m = spec.seakeeping.propeller_m;
   options.surface_grid = spec.seakeeping.free_surface;
+  options.radiation_steady_flow = spec.seakeeping.radiation_steady_flow;
   for (const real nd : spec.outputs.hull_pressure_omega_nd)
     options.hull_pressure_omegas_rad_s.push_back(nd / std::sqrt(model.length_m() / model.g()));
 

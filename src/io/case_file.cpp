@@ -344,7 +344,7 @@ SeakeepingSpec default_seakeeping(const HullSpec& hull) {
 }
 
 SeakeepingSpec read_seakeeping(const Value& v, const HullSpec& hull, const FreeSurfaceGridOptions& steady_grid) {
-  const Map m = v.map({"variants", "surge_correction", "free_surface"});
+  const Map m = v.map({"variants", "surge_correction", "free_surface", "radiation_steady_flow"});
   SeakeepingSpec spec = default_seakeeping(hull);
   // The unsteady grid: the steady one with the keys given here changed.
   if (auto x = m.get("free_surface")) spec.free_surface = read_free_surface(*x, steady_grid);
@@ -359,6 +359,12 @@ SeakeepingSpec read_seakeeping(const Value& v, const HullSpec& hull, const FreeS
         item.fail(fmt::format("variant '{}' is listed twice", item.text()));
       spec.variants.push_back(variant);
     }
+  }
+  if (auto x = m.get("radiation_steady_flow")) {
+    // In the order of `choice`.
+    constexpr RadiationSteadyFlow forms[] = {RadiationSteadyFlow::moved_translations,
+                                             RadiationSteadyFlow::moved_all_modes, RadiationSteadyFlow::hull_hessian};
+    spec.radiation_steady_flow = forms[x->choice({"moved_translations", "moved_all_modes", "hull_hessian"})];
   }
   if (auto x = m.get("surge_correction")) {
     const Map s = x->map({"resistance_slope_N_s_m", "thrust_slope_N_s_m", "propeller_x_m", "propeller_z_m",

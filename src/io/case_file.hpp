@@ -93,6 +93,8 @@ struct SeakeepingSpec {
   std::optional<FreeSurfaceGridOptions> free_surface;
   SurgeCorrection surge;            ///< enabled only if the section gives its slopes
   Vec3 propeller_m = Vec3::Zero();  ///< body frame; x_p given with the slopes
+  /// `seakeeping.radiation_steady_flow` (docs/case-file.md).
+  RadiationSteadyFlow radiation_steady_flow = RadiationSteadyFlow::moved_translations;
 };
 
 /// A reference curve the plots overlay on an RAO panel (`outputs.plot_references`).

@@ -125,6 +125,7 @@ json seakeeping_summary_json(const SeakeepingRun& run) {
        "force; the RAOs do not depend on the split"},
       {"tau_limit", fmt::format("frequencies with tau = omega_e U / g <= {:.2f} or omega_e <= 0 are skipped",
                                 run.options.minimum_tau)}};
+  j["radiation_steady_flow"] = to_string(run.options.radiation_steady_flow);
   j["surge_correction"] = {{"resistance_slope_N_s_m", run.options.surge.resistance_slope_N_s_m},
                            {"thrust_slope_N_s_m", run.options.surge.thrust_slope_N_s_m},
                            {"propeller_body_m", {run.options.propeller_m.x(), run.options.propeller_m.y(),

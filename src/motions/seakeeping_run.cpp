@@ -198,6 +198,7 @@ SeakeepingRun run_seakeeping(const SteadyProblem& problem, const SteadyOptions& 
       for (const std::string& w : b.steady->warnings)
         warn(v, "steady flow", w);
       domain = steady_domain(*b.steady, 0.25, options.surface_grid ? &*options.surface_grid : nullptr);
+      domain.radiation_steady_flow = options.radiation_steady_flow;
     }
     // A grid the steady solver did not check: the classical variant's, or a grid of its own.
     if (key == BaseFlow::uniform || options.surface_grid)

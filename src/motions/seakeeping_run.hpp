@@ -41,6 +41,9 @@ struct SeakeepingOptions {
   /// steady waterline and wave surface with these options, the steady flow evaluated on it
   /// (steady_domain). The classical variant's grid then uses them too.
   std::optional<FreeSurfaceGridOptions> surface_grid;
+  /// How the radiation problems of the variants linearised about the steady flow take it
+  /// in (the classical variant's uniform flow is the same in every form).
+  RadiationSteadyFlow radiation_steady_flow = RadiationSteadyFlow::moved_translations;
 };
 
 /// Indices into `omegas` of the frequencies nearest to each of `wanted` (each once).

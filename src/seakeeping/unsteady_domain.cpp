@@ -49,6 +49,15 @@ ThirdDerivatives mirror_third(const ThirdDerivatives& t) {
 
 }  // namespace
 
+std::string to_string(RadiationSteadyFlow form) {
+  switch (form) {
+    case RadiationSteadyFlow::moved_all_modes: return "moved_all_modes";
+    case RadiationSteadyFlow::moved_translations: return "moved_translations";
+    case RadiationSteadyFlow::hull_hessian: return "hull_hessian";
+  }
+  return "?";
+}
+
 UnsteadyDomain classical_domain(const SteadyProblem& problem, const SteadyOptions& options) {
   // The grid is sized from the Kelvin wavelength, and the staggered radiation condition
   // needs tau > 0.25: both need a forward speed.

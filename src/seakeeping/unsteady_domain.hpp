@@ -43,6 +43,9 @@ enum class RadiationSteadyFlow : std::uint8_t {
   hull_hessian,
 };
 
+/// "moved_translations", "moved_all_modes", "hull_hessian": the case file's names.
+std::string to_string(RadiationSteadyFlow form);
+
 /// Everything the unsteady operators need at one speed. On the y >= 0 half
 /// (`half_domain`, solved with image sources in y) or on the whole domain.
 struct UnsteadyDomain {
