@@ -18,15 +18,21 @@ namespace {
 
 real relative_difference(const Vec6c& a, const Vec6c& b) { return (a - b).norm() / b.norm(); }
 
-void expect_split_equals_whole(Variant variant) {
-  const testing::LoadedCase wigley = testing::load_case("examples/wigley_classic.yaml", 16, 4);
-  const CaseModel& model = wigley.model;
-  const SteadyProblem& problem = wigley.problem;
+/// A coarse free surface, 6 cells per Kelvin wavelength.
+SteadyOptions coarse_grid() {
   SteadyOptions steady;
   steady.grid.points_per_wavelength = 6;
   steady.grid.cells_along_hull = 10;
   steady.grid.side_lengths = 0.6;
   steady.grid.behind_lengths = 0.6;
+  return steady;
+}
+
+void expect_split_equals_whole(Variant variant) {
+  const testing::LoadedCase wigley = testing::load_case("examples/wigley_classic.yaml", 16, 4);
+  const CaseModel& model = wigley.model;
+  const SteadyProblem& problem = wigley.problem;
+  const SteadyOptions steady = coarse_grid();
   SeakeepingOptions options;
   options.variants = {variant};
   options.headings_deg = {150};
@@ -52,11 +58,7 @@ void expect_split_equals_whole(Variant variant) {
 
 TEST(SeakeepingSymmetry, MovedSteadyFlowSplitEqualsWholeDomain) {
   const testing::LoadedCase wigley = testing::load_case("examples/wigley_classic.yaml", 16, 4);
-  SteadyOptions steady;
-  steady.grid.points_per_wavelength = 6;
-  steady.grid.cells_along_hull = 10;
-  steady.grid.side_lengths = 0.6;
-  steady.grid.behind_lengths = 0.6;
+  const SteadyOptions steady = coarse_grid();
   const SteadySolution solution = solve_steady(wigley.problem, steady);
   ASSERT_TRUE(solution.converged) << solution.message;
   UnsteadyDomain half = steady_domain(solution);
