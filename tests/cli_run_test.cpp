@@ -71,6 +71,7 @@ TEST(CliRun, WritesRaosCoefficientsExcitationAndSummary) {
   EXPECT_FALSE(j["skipped"].empty());
   for (const auto& s : j["skipped"]) EXPECT_LE(s["tau"].get<double>(), 0.25);
   EXPECT_EQ(j["variants"].size(), 2u);
+  EXPECT_EQ(j["radiation_steady_flow"], "moved_translations");  // the default, said
   EXPECT_TRUE(std::filesystem::exists(out / "steady_full.json"));
 }
 

@@ -199,6 +199,9 @@ SeakeepingRun run_seakeeping(const SteadyProblem& problem, const SteadyOptions& 
         warn(v, "steady flow", w);
       domain = steady_domain(*b.steady, 0.25, options.surface_grid ? &*options.surface_grid : nullptr);
       domain.radiation_steady_flow = options.radiation_steady_flow;
+      if (options.radiation_steady_flow != RadiationSteadyFlow::moved_translations)
+        say(fmt::format("{} variant: radiation with seakeeping.radiation_steady_flow: {} (not the default)", to_string(v),
+                        to_string(options.radiation_steady_flow)));
     }
     // A grid the steady solver did not check: the classical variant's, or a grid of its own.
     if (key == BaseFlow::uniform || options.surface_grid)
