@@ -49,5 +49,29 @@ TEST(SeakeepingRunWarnings, TheGridChecksReachTheRun) {
   EXPECT_FALSE(has_warning(run, "full variant, unsteady grid: ", "cells per Kelvin wavelength"));
 }
 
+// Just above tau = 0.25 the variants on the steady flow are warned of (docs/validation.md
+// sec. 5.4); the classical variant, which stays on the long-wave limit there, is not.
+TEST(SeakeepingRunWarnings, NearCriticalTauIsWarnedOf) {
+  const testing::LoadedCase wigley = testing::load_case("examples/wigley_classic.yaml", 16, 4);
+  SteadyOptions steady;
+  steady.grid.cells_along_hull = 10;
+  steady.grid.side_lengths = 0.6;
+  steady.grid.behind_lengths = 0.6;
+  SeakeepingOptions options;
+  options.variants = {Variant::full, Variant::classical};
+  options.headings_deg = {180};
+  // omega sqrt(L/g) 0.75 and 3.0 at Fn 0.3: tau 0.276 and 1.71.
+  const real scale = std::sqrt(wigley.model.g() / wigley.model.length_m());
+  options.omegas_rad_s = {0.75 * scale, 3.0 * scale};
+  options.surge.enabled = false;
+  SeakeepingRun run = run_seakeeping(wigley.problem, steady, wigley.model.mass, options);
+  for (const std::string& w : run.warnings) std::cout << "warning: " << w << "\n";
+  EXPECT_TRUE(has_warning(run, "full variant: ", "1 heading-frequency pair(s) with tau between 0.25 and 0.30"));
+  EXPECT_FALSE(has_warning(run, "classical variant: ", "heading-frequency pair"));
+  options.radiation_steady_flow = RadiationSteadyFlow::moved_all_modes;
+  run = run_seakeeping(wigley.problem, steady, wigley.model.mass, options);
+  EXPECT_FALSE(has_warning(run, "full variant: ", "heading-frequency pair"));
+}
+
 }  // namespace
 }  // namespace seakeep

@@ -263,6 +263,28 @@ SeakeepingRun run_seakeeping(const SteadyProblem& problem, const SteadyOptions& 
     b.assembly_s = 0;
     SurgeCorrection surge = options.surge;
     if (v == Variant::no_surge_correction) surge.enabled = false;
+    if (b.steady && options.radiation_steady_flow != RadiationSteadyFlow::moved_all_modes) {
+      // Just above tau = 0.25 the m-terms of heave and pitch drive a response that the
+      // long-wave limit does not allow (docs/validation.md sec. 5.4: on the S-175 at tau
+      // 0.27 pitch 1.67 kA where the classical variant gives 0.99).
+      constexpr real long_wave_caution_tau = 0.3;
+      int near_critical = 0;
+      real lowest = 1e300;
+      for (const real heading : options.headings_deg)
+        for (const real omega : options.omegas_rad_s) {
+          const real tau = encounter_tau(IncidentWave{omega, heading * pi / 180, g}.encounter_frequency(U), U, g);
+          if (tau > options.minimum_tau && tau < long_wave_caution_tau) {
+            ++near_critical;
+            lowest = std::min(lowest, tau);
+          }
+        }
+      if (near_critical > 0)
+        warn(v, "",
+             fmt::format("{} heading-frequency pair(s) with tau between {:.2f} and {:.2f} (lowest {:.3f}): there heave and "
+                         "pitch linearised about the steady flow with the m-terms leave the long-wave limit "
+                         "(docs/validation.md sec. 5.4)",
+                         near_critical, options.minimum_tau, long_wave_caution_tau, lowest));
+    }
 
     for (size_t h = 0; h < options.headings_deg.size(); ++h)
       for (size_t f = 0; f < options.omegas_rad_s.size(); ++f) {
