@@ -7,10 +7,11 @@
 #   1. scripts/validate-steady.sh           steady flow, sec. 4.3-4.8   (about 13 min)
 #   2. scripts/validate-seakeeping.sh       Journee's Wigley III, 5.5   (about 1 min)
 #   3. seakeep run examples/s175.yaml       the paper's variants, 5.6   (about 1 min)
-#   4. scripts/validate-seakeeping-grids.sh grid convergence, 5.7       (about 30 min)
-#   5. every unit-test executable, keeping what it prints (validation/report/unit_test_figures.py;
+#   4. validation/seakeeping/long_wave_forms.sh  long waves, 5.4        (30 s)
+#   5. scripts/validate-seakeeping-grids.sh grid convergence, 5.7       (about 30 min)
+#   6. every unit-test executable, keeping what it prints (validation/report/unit_test_figures.py;
 #      the figures sec. 1-5 quote, into validation/results/unit_test_figures.txt)
-#   6. render the generated tables and the test printout, then check them against the results.
+#   7. render the generated tables and the test printout, then check them against the results.
 #
 # Usage: scripts/validation-report.sh
 set -euo pipefail
@@ -26,6 +27,7 @@ bash scripts/validate-seakeeping.sh
 runs=build/validation-seakeeping
 ./build/seakeep run examples/s175.yaml -o "$runs/s175_example"
 /usr/bin/python3 validation/seakeeping/s175_variants.py "$runs/s175_example"
+bash validation/seakeeping/long_wave_forms.sh
 bash scripts/validate-seakeeping-grids.sh
 cmake --build build -j"$(nproc)"   # the test executables
 /usr/bin/python3 validation/report/unit_test_figures.py build
