@@ -69,6 +69,22 @@ TEST(MovedSteadyFlow, NormalDerivativeIsTheDisturbancesMTerm) {
   }
 }
 
+// The hull's parts: psi itself and V . grad psi = s . (H V) + (S V) . w.
+TEST(MovedSteadyFlow, HullPartsAddUpToTheConvection) {
+  const Vec3 x(0.2, -0.1, -0.3);
+  const Influence f = steady_flow(x);
+  for (int mode = 0; mode < 6; ++mode) {
+    const MovedSteadyFlowField field = field_at(mode, x);
+    const MovedSteadyFlowOnHull hull = moved_steady_flow_on_hull(mode, x, f.gradient, f.hessian, speed);
+    EXPECT_NEAR(hull.value, field.value, 1e-14) << "mode " << mode;
+    const real convection = f.gradient.dot(field.gradient);
+    EXPECT_NEAR(hull.acceleration + hull.rotation, convection, 1e-12 * (1 + std::abs(convection))) << "mode " << mode;
+    if (mode < 3) {
+      EXPECT_EQ(hull.rotation, 0.0) << "mode " << mode;
+    }
+  }
+}
+
 TEST(MovedSteadyFlow, L0OfHeaveIsMinusGB) {
   const Vec3 x(0.2, -0.1, 0.02);
   const Influence f = steady_flow(x);

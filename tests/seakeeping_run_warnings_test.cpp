@@ -22,13 +22,19 @@ bool has_warning(const SeakeepingRun& run, const std::string& prefix, const std:
   });
 }
 
-TEST(SeakeepingRunWarnings, TheGridChecksReachTheRun) {
-  const testing::LoadedCase wigley = testing::load_case("examples/wigley_classic.yaml", 16, 4);
+/// A free surface 0.6 L to the side and behind, 10 cells along the hull.
+SteadyOptions small_domain() {
   SteadyOptions steady;
-  steady.grid.points_per_wavelength = 6;  // below the check's 10 cells per Kelvin wavelength
   steady.grid.cells_along_hull = 10;
   steady.grid.side_lengths = 0.6;
   steady.grid.behind_lengths = 0.6;
+  return steady;
+}
+
+TEST(SeakeepingRunWarnings, TheGridChecksReachTheRun) {
+  const testing::LoadedCase wigley = testing::load_case("examples/wigley_classic.yaml", 16, 4);
+  SteadyOptions steady = small_domain();
+  steady.grid.points_per_wavelength = 6;  // below the check's 10 cells per Kelvin wavelength
   SeakeepingOptions options;
   options.variants = {Variant::full, Variant::classical};
   options.headings_deg = {180};
@@ -53,10 +59,7 @@ TEST(SeakeepingRunWarnings, TheGridChecksReachTheRun) {
 // sec. 5.4); the classical variant, which stays on the long-wave limit there, is not.
 TEST(SeakeepingRunWarnings, NearCriticalTauIsWarnedOf) {
   const testing::LoadedCase wigley = testing::load_case("examples/wigley_classic.yaml", 16, 4);
-  SteadyOptions steady;
-  steady.grid.cells_along_hull = 10;
-  steady.grid.side_lengths = 0.6;
-  steady.grid.behind_lengths = 0.6;
+  const SteadyOptions steady = small_domain();
   SeakeepingOptions options;
   options.variants = {Variant::full, Variant::classical};
   options.headings_deg = {180};

@@ -38,11 +38,12 @@ MovedSteadyFlowField moved_steady_flow_field(int mode, const Vec3& x, const Vec3
   return f;
 }
 
-MovedSteadyFlowConvection moved_steady_flow_convection(int mode, const Vec3& x, const Vec3& velocity,
-                                                       const Mat3& hessian, real speed_m_s) {
+MovedSteadyFlowOnHull moved_steady_flow_on_hull(int mode, const Vec3& x, const Vec3& velocity, const Mat3& hessian,
+                                                real speed_m_s) {
   const Vec3 s = rigid_displacement(mode, x);
   const Mat3 S = rigid_displacement_gradient(mode);
-  return {s.dot(hessian * velocity), (S * velocity).dot(disturbance_velocity(velocity, speed_m_s))};
+  const Vec3 w = disturbance_velocity(velocity, speed_m_s);
+  return {s.dot(w), s.dot(hessian * velocity), (S * velocity).dot(w)};
 }
 
 }  // namespace seakeep

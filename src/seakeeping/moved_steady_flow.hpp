@@ -22,15 +22,16 @@ struct MovedSteadyFlowField {
 MovedSteadyFlowField moved_steady_flow_field(int mode, const Vec3& x, const Vec3& velocity, const Mat3& hessian,
                                              const ThirdDerivatives& third, real speed_m_s);
 
-/// V . grad psi_j at a hull point, the convective part of the pressure of -psi_j, split as
-/// s . (H V) (the steady acceleration, whose load the restoring integrates by its own rule)
-/// plus (S V) . w (zero for translations).
-struct MovedSteadyFlowConvection {
+/// What the hull pressure of -psi_j needs at a hull point: psi_j, and V . grad psi_j split
+/// as s . (H V) (the steady acceleration, whose load the restoring integrates by its own
+/// rule) plus (S V) . w (zero for translations).
+struct MovedSteadyFlowOnHull {
+  real value = 0;         ///< psi = s . w
   real acceleration = 0;  ///< s . (H V)
   real rotation = 0;      ///< (S V) . w
 };
-MovedSteadyFlowConvection moved_steady_flow_convection(int mode, const Vec3& x, const Vec3& velocity,
-                                                       const Mat3& hessian, real speed_m_s);
+MovedSteadyFlowOnHull moved_steady_flow_on_hull(int mode, const Vec3& x, const Vec3& velocity, const Mat3& hessian,
+                                                real speed_m_s);
 
 /// s_j at x and its gradient S = d s / d x.
 Vec3 rigid_displacement(int mode, const Vec3& x);

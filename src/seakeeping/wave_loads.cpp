@@ -71,11 +71,10 @@ WaveLoadSolver::WaveLoadSolver(UnsteadyDomain domain, bool antisymmetric, Vec3 p
       for (size_t k = 0; k < domain_.hull_flow.size(); ++k) {
         const HullBaseFlow& b = domain_.hull_flow[k];
         const Vec3& x = symmetric_.hull_points[k];
-        const MovedSteadyFlowField f = moved_steady_flow_field(mode, x, b.velocity, b.hessian, {}, domain_.speed_m_s);
-        const MovedSteadyFlowConvection c = moved_steady_flow_convection(mode, x, b.velocity, b.hessian, domain_.speed_m_s);
-        m.hull_psi.push_back(f.value);
-        m.hull_convective.push_back(c.acceleration + c.rotation);
-        m.hull_rotation.push_back(c.rotation);
+        const MovedSteadyFlowOnHull h = moved_steady_flow_on_hull(mode, x, b.velocity, b.hessian, domain_.speed_m_s);
+        m.hull_psi.push_back(h.value);
+        m.hull_acceleration.push_back(h.acceleration);
+        m.hull_rotation.push_back(h.rotation);
       }
       for (size_t r = 0; r < domain_.surface_flow.size(); ++r) {
         const FreeSurfaceBaseFlow& b = domain_.surface_flow[r];
@@ -243,8 +242,7 @@ WaveLoads WaveLoadSolver::solve(const IncidentWave& wave, bool keep_hull_pressur
         // The mirror image carries the class's parity; the two diffraction classes add.
         const Index target = col < columns - 1 ? Index(c.modes[size_t(col)]) : diffraction_pressure_column;
         for (Index k = 0; k < nh; ++k) {
-          const complex p =
-              pressure(k, col) + (moved ? rho * (moved->hull_convective[size_t(k)] - moved->hull_rotation[size_t(k)]) : 0.0);
+          const complex p = pressure(k, col) + (moved ? rho * moved->hull_acceleration[size_t(k)] : 0.0);
           out.hull_pressure(k, target) += p;
           out.hull_potential(k, target) += potential(k, col);
           if (c.parity != 0) {

@@ -76,8 +76,9 @@ class WaveLoadSolver {
   /// what every solve needs of psi_j, computed once per speed.
   struct MovedSteadyFlow {
     std::vector<real> hull_psi;            ///< psi per hull panel
-    std::vector<real> hull_convective;     ///< V . grad psi per hull panel
-    std::vector<real> hull_rotation;       ///< its part (S V) . w, integrated panel by panel
+    /// V . grad psi per hull panel, in two parts: s . (H V), whose force is
+    /// acceleration_force, and (S V) . w, integrated panel by panel
+    std::vector<real> hull_acceleration, hull_rotation;
     std::vector<real> surface_l0;          ///< L0 psi per surface point (zero for surge and sway)
     std::vector<real> surface_psi, surface_l1;  ///< psi and L1 psi = B psi + 2 V . grad psi
     /// -rho int (s . H V) N dS by the restoring's rule (steady_convective_acceleration_load)

@@ -18,6 +18,7 @@
 // steady flow: one displaces the hull and solves again, the other linearises on the fixed
 // hull.
 #include <cmath>
+#include <functional>
 #include <stdexcept>
 #include <string>
 
@@ -51,12 +52,11 @@ struct QuasiSteadyStiffness {
   real origin_depth_m = 0;                   ///< of the body origin below the earth origin, at the equilibrium
   std::string failure;                       ///< why a steady solve did not converge ("" if all did)
 
-  /// (linear - steady) / (steady - gravity): the error of the linear model's speed effect.
-  real speed_effect_error(int row, int column) const {
-    return (linear(row, column) - steady(row, column)) / (steady(row, column) - gravity(row, column));
-  }
-  real speed_effect_error_moved_all(int row, int column) const {
-    return (linear_moved_all(row, column) - steady(row, column)) / (steady(row, column) - gravity(row, column));
+  /// (linear - steady) / (steady - gravity): the error of the linear model's speed effect;
+  /// of `linear_side` (linear_moved_all) instead of `linear` when given.
+  real speed_effect_error(int row, int column, const StiffnessBlock* linear_side = nullptr) const {
+    const StiffnessBlock& l = linear_side ? *linear_side : linear;
+    return (l(row, column) - steady(row, column)) / (steady(row, column) - gravity(row, column));
   }
 };
 
@@ -138,10 +138,12 @@ inline WaveLoads zero_frequency_loads(const UnsteadyDomain& domain, real length_
 
 /// Both sides for one ship and grid. `options` the steady options (grid, tolerance); the
 /// steps are `step` Lpp in sinkage and `step` rad in trim. `moved_all_modes`: the linear
-/// side also with RadiationSteadyFlow::moved_all_modes (linear_moved_all).
+/// side also with RadiationSteadyFlow::moved_all_modes (linear_moved_all). `inspect`, if
+/// given, sees the equilibrium's unsteady domain.
 inline QuasiSteadyStiffness quasi_steady_stiffness(const SteadyProblem& problem, const MassProperties& body,
                                                    const SteadyOptions& options, real step = 1e-3,
-                                                   bool moved_all_modes = false) {
+                                                   bool moved_all_modes = false,
+                                                   const std::function<void(const UnsteadyDomain&)>& inspect = {}) {
   using namespace detail;
   QuasiSteadyStiffness out;
   const SteadySolution equilibrium = free_floating_equilibrium(problem, options);
@@ -151,6 +153,7 @@ inline QuasiSteadyStiffness quasi_steady_stiffness(const SteadyProblem& problem,
   out.origin_depth_m = at.sinkage_m;
 
   const UnsteadyDomain domain = steady_domain(equilibrium);
+  if (inspect) inspect(domain);
   out.hull_panels = domain.hull.panel_count();
   out.surface_cells = Index(domain.surface_points.size());
   const MassProperties mass = body.in_earth_frame(domain.attitude);

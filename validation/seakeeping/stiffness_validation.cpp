@@ -28,6 +28,7 @@
 #include <algorithm>
 #include <exception>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <numeric>
 #include <stdexcept>
@@ -253,8 +254,7 @@ int translation(const Level& level) {
 
 /// L0 psi_3 = -g B, the moved steady flow's heave forcing on the surface: its rms over the
 /// first row of cells along the hull, over the other cells, and its largest value.
-void print_heave_forcing(const SteadyProblem& problem, const SteadyOptions& options) {
-  const UnsteadyDomain d = steady_domain(testing::free_floating_equilibrium(problem, options));
+void print_heave_forcing(const UnsteadyDomain& d, real g) {
   real first_sum = 0, rest_sum = 0, largest = 0;
   int first = 0, rest = 0;
   const auto [x_stern, x_bow] = std::minmax_element(d.hull.centroids().begin(), d.hull.centroids().end(),
@@ -262,7 +262,7 @@ void print_heave_forcing(const SteadyProblem& problem, const SteadyOptions& opti
   for (int i = 0; i < d.grid.columns(); ++i)
     for (int j = 0; j < d.grid.rows(); ++j) {
       const size_t k = size_t(i * d.grid.rows() + j);
-      const real f = problem.g * d.surface_flow[k].b, x = d.surface_points[k].x();
+      const real f = g * d.surface_flow[k].b, x = d.surface_points[k].x();
       largest = std::max(largest, std::abs(f));
       if (j == 0 && x >= x_stern->x() && x <= x_bow->x()) {
         first_sum += f * f;
@@ -299,8 +299,10 @@ int sweep(const fs::path& out, real step, bool moved_all_modes = false) {
     const SteadyOptions options = options_at(level);
     std::cerr << fmt::format("{}, {} x {} panels, {} cells per wavelength ...\n", level.label, level.length_panels,
                              level.girth_panels, level.points_per_wavelength);
-    const testing::QuasiSteadyStiffness k = testing::quasi_steady_stiffness(problem, model.mass, options, step, moved_all_modes);
-    if (moved_all_modes) print_heave_forcing(problem, options);
+    std::function<void(const UnsteadyDomain&)> inspect;
+    if (moved_all_modes) inspect = [&](const UnsteadyDomain& d) { print_heave_forcing(d, problem.g); };
+    const testing::QuasiSteadyStiffness k =
+        testing::quasi_steady_stiffness(problem, model.mass, options, step, moved_all_modes, inspect);
     const std::string grid = fmt::format("{} x {} / {}", level.length_panels, level.girth_panels, level.points_per_wavelength);
     if (!k.failure.empty()) {
       std::cout << fmt::format("| {} | {} | a steady solve {} | | | |\n", level.label, grid, k.failure);
@@ -314,7 +316,7 @@ int sweep(const fs::path& out, real step, bool moved_all_modes = false) {
                                      k.linear(r, c) - k.gravity(r, c), 100 * k.speed_effect_error(r, c));
       if (moved_all_modes)
         text += fmt::format(" / {:.4g} ({:+.1f} %)", k.linear_moved_all(r, c) - k.gravity(r, c),
-                            100 * k.speed_effect_error_moved_all(r, c));
+                            100 * k.speed_effect_error(r, c, &k.linear_moved_all));
       return text;
     };
     std::cout << fmt::format("| {} | {} | {} | {} | {} | {} |\n", level.label, grid, cell(1, 0), cell(2, 1), cell(1, 1),
