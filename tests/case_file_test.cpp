@@ -110,6 +110,7 @@ TEST(case_file, FullCaseParsesWithTheRightValues) {
   EXPECT_EQ(offsets.where.field, "hull.offsets.file");
   ASSERT_TRUE(offsets.bow_nose_length_m);
   EXPECT_DOUBLE_EQ(*offsets.bow_nose_length_m, 1.3);
+  EXPECT_EQ(offsets.above_waterline, AboveWaterline::offsets);  // the default
 
   EXPECT_DOUBLE_EQ(cf.environment.water_density_kg_m3, 1025);
   EXPECT_DOUBLE_EQ(cf.environment.gravity_m_s2, 9.81);
@@ -230,6 +231,11 @@ loading:
   EXPECT_EQ(cf.outputs.directory, cf.path.parent_path() / "results");
 }
 
+TEST(case_file, OffsetsWallSidedAboveTheWaterline) {
+  const CaseFile cf = read_text(edited(offsets_block, offsets_block + "\n    above_waterline: wall_sided"));
+  EXPECT_EQ(std::get<OffsetsHullSpec>(cf.hull.source).above_waterline, AboveWaterline::wall_sided);
+}
+
 TEST(case_file, WigleyAndMeshHulls) {
   const CaseFile journee = read_text(edited(offsets_block, "  wigley: {family: journee, variant: III}"));
   const auto& w = std::get<WigleyHullSpec>(journee.hull.source);
@@ -344,6 +350,8 @@ const std::vector<BadCase> bad_cases = {
      "exactly 3 elements"},
     {"bad enum", offsets_block, "  mesh: {file: hull.obj, format: obj} #<",
      "hull.mesh.format", "expected one of gdf, stl"},
+    {"bad above-waterline form", "    bow_nose_length_m: 1.3", "    above_waterline: vertical #<",
+     "hull.offsets.above_waterline", "expected one of offsets, wall_sided"},
     {"bad journee variant", offsets_block, "  wigley: {family: journee, variant: 5} #<",
      "hull.wigley.variant", "expected one of I, II, III, IV"},
     {"variant for classic", offsets_block, "  wigley: {family: classic, variant: I} #<",

@@ -20,6 +20,7 @@ struct OffsetStation {
 
 struct OffsetTable {
   std::string source;            ///< file it was read from
+  std::string note;              ///< how the table was changed after reading, if it was
   std::vector<OffsetStation> stations;  ///< strictly increasing x_from_ap_m
 };
 

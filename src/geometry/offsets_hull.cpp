@@ -171,8 +171,9 @@ std::vector<Vec2> OffsetsHull::section(real x) const {
 }
 
 std::string OffsetsHull::description() const {
-  return fmt::format("offsets '{}' ({} stations), Lpp {} m, reference draft {} m, bow nose {:.3f} m",
-                     table_.source, table_.stations.size(), length_m_, draft_m_, nose_length_m_);
+  return fmt::format("offsets '{}' ({} stations{}), Lpp {} m, reference draft {} m, bow nose {:.3f} m",
+                     table_.source, table_.stations.size(), table_.note.empty() ? "" : ", " + table_.note,
+                     length_m_, draft_m_, nose_length_m_);
 }
 
 }  // namespace seakeep

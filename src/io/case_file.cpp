@@ -60,12 +60,15 @@ std::string lower(std::string s) {
 // ---------------------------------------------------------------------------------- hull
 
 OffsetsHullSpec read_offsets(const Value& v, const fs::path& case_dir) {
-  const Map m = v.map({"file", "bow_nose_length_m"});
+  const Map m = v.map({"file", "bow_nose_length_m", "above_waterline"});
   OffsetsHullSpec spec;
   const Value file = m.require("file");
   spec.file = referenced_file(file, case_dir);
   spec.where = file.where();
   if (auto nose = m.get("bow_nose_length_m")) spec.bow_nose_length_m = nose->positive();
+  if (auto above = m.get("above_waterline"))
+    spec.above_waterline = above->choice({"offsets", "wall_sided"}) == 0 ? AboveWaterline::offsets
+                                                                         : AboveWaterline::wall_sided;
   return spec;
 }
 

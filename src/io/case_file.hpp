@@ -14,6 +14,10 @@
 
 namespace seakeep {
 
+/// The hull above the reference waterline: as the offsets give it, or with vertical sides
+/// continuing that waterline (docs/geometry.md, "Wall-sided above the waterline").
+enum class AboveWaterline { offsets, wall_sided };
+
 /// Hull from a station table of offsets (io/offsets_reader.hpp).
 struct OffsetsHullSpec {
   std::filesystem::path file;    ///< resolved against the case file's folder
@@ -21,6 +25,7 @@ struct OffsetsHullSpec {
   /// Length of the elliptic nose added forward of the foremost station when that
   /// section has area (docs/geometry.md); nullopt = the section's largest half-breadth.
   std::optional<real> bow_nose_length_m;
+  AboveWaterline above_waterline = AboveWaterline::offsets;
 };
 
 enum class WigleyFamily { classic, journee };

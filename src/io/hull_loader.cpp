@@ -4,6 +4,7 @@
 
 #include "geometry/mesh_hull.hpp"
 #include "geometry/offsets_hull.hpp"
+#include "geometry/wall_sided_offsets.hpp"
 #include "geometry/wigley_hull.hpp"
 #include "io/gdf_io.hpp"
 #include "io/offsets_reader.hpp"
@@ -34,8 +35,12 @@ std::unique_ptr<Hull> load_hull(const HullSpec& spec) {
       [&](const auto& source) -> std::unique_ptr<Hull> {
         using S = std::decay_t<decltype(source)>;
         if constexpr (std::is_same_v<S, OffsetsHullSpec>) {
-          return std::make_unique<OffsetsHull>(read_offsets_csv(source.file), spec.length_m,
-                                               spec.draft_m, source.bow_nose_length_m);
+          OffsetTable table = read_offsets_csv(source.file);
+          // The reference waterline is draft_m above the baseline (OffsetsHull's frame).
+          if (source.above_waterline == AboveWaterline::wall_sided)
+            table = wall_sided_above(table, spec.draft_m);
+          return std::make_unique<OffsetsHull>(std::move(table), spec.length_m, spec.draft_m,
+                                               source.bow_nose_length_m);
         } else if constexpr (std::is_same_v<S, WigleyHullSpec>) {
           const real beam = spec.beam_m.value_or(source.beam_m);
           if (source.family == WigleyFamily::classic)

@@ -254,9 +254,12 @@ struct S175Case {
   std::shared_ptr<const Hull> hull;  ///< read once, shared by every grid level
 };
 
-S175Case load_s175() {
+/// examples/s175.yaml, with the hull above the waterline as `above` says
+/// (docs/geometry.md, "Wall-sided above the waterline").
+S175Case load_s175(AboveWaterline above = AboveWaterline::offsets) {
   S175Case c;
   c.spec = read_case_file(s175_case_file);
+  std::get<OffsetsHullSpec>(c.spec.hull.source).above_waterline = above;
   c.hull = load_hull(c.spec.hull);
   return c;
 }
@@ -329,6 +332,9 @@ struct Plan {
   std::vector<real> wigley_cw_points_per_wavelength;
   real profile_points_per_wavelength = 25;
   std::vector<GridLevel> wigley_levels, s175_levels;
+  /// The S-175 wall-sided above the waterline: its stern wave wets no overhang and no
+  /// transom, and the iteration converges one level further.
+  std::vector<GridLevel> s175_wall_sided_levels;
   /// The Wigley's trim with one thing refined at a time: (name, levels).
   std::vector<std::pair<std::string, std::vector<GridLevel>>> wigley_trim_split;
   /// The thin-ship limit itself: Fn, cells per wavelength and the L/B values (draft kept).
@@ -357,6 +363,7 @@ Plan full_plan() {
   p.profile_points_per_wavelength = 25;
   p.wigley_levels = {{12, 28, 6}, {17, 40, 8}, {24, 56, 11}, {34, 80, 16}};
   p.s175_levels = {{10, 40, 14}, {14, 60, 20}, {20, 84, 28}};
+  p.s175_wall_sided_levels = {{10, 40, 14}, {14, 60, 20}, {20, 84, 28}, {28, 118, 39}};
   p.wigley_trim_split = {{"hull_length", {{24, 56, 16}, {24, 80, 16}, {24, 112, 16}, {24, 160, 16}}},
                          {"hull_girth", {{24, 112, 11}, {24, 112, 16}, {24, 112, 22}, {24, 112, 32}}},
                          {"free_surface", {{17, 80, 16}, {24, 80, 16}, {34, 80, 16}}}};
@@ -378,6 +385,7 @@ Plan quick_plan() {
   p.profile_points_per_wavelength = 15;
   p.wigley_levels = {{8, 20, 5}, {10, 28, 6}, {12, 34, 7}};
   p.s175_levels = {{8, 30, 10}, {10, 36, 12}, {12, 40, 14}};
+  p.s175_wall_sided_levels = p.s175_levels;
   p.wigley_trim_split = {{"hull_length", {{8, 20, 5}, {8, 28, 5}}}, {"free_surface", {{8, 20, 5}, {10, 20, 5}}}};
   p.thin_beam_points_per_wavelength = {30};
   p.thin_beam_length_over_beam = {40, 80};
@@ -901,6 +909,12 @@ std::vector<std::string> run_grid_convergence(const Plan& plan, const fs::path& 
   grid_convergence_sweep(rows, summary, "s175_fn0275", plan.s175_levels,
                          [&](const GridLevel& l) { return s175_problem(s175, l.length_panels, l.girth_panels); },
                          s175.spec.steady, plan.grid_convergence_grid);
+  const S175Case s175_wall_sided = load_s175(AboveWaterline::wall_sided);
+  grid_convergence_sweep(rows, summary, "s175_fn0275_wall_sided", plan.s175_wall_sided_levels,
+                         [&](const GridLevel& l) {
+                           return s175_problem(s175_wall_sided, l.length_panels, l.girth_panels);
+                         },
+                         s175_wall_sided.spec.steady, plan.grid_convergence_grid);
   write_csv(folder / "grid_convergence.csv",
             {"Seakeep steady validation: grid convergence of the nonlinear solution (free sinkage and trim, "
              "default SteadyOptions but points_per_wavelength, and no floor on the cells along the hull "
@@ -912,6 +926,8 @@ std::vector<std::string> run_grid_convergence(const Plan& plan, const fs::path& 
              "as the case says (displacement at the reference draft: rho * volume of the hull meshed even "
              "keel at z = 0 with the level's own panels); static attitude by find_equilibrium; Cw reference "
              "area the wetted surface at that attitude",
+             "s175_fn0275_wall_sided: the same with hull.offsets.above_waterline: wall_sided (the sides "
+             "vertical above the reference waterline; below it the hull is the same)",
              "hull_panels: length x girth requested; hull_panels_wetted: panels of the final wetted mesh "
              "(half hull); free_surface_cells: half",
              "Cw_wave_cut: the same from the wave pattern behind the ship (wave_resistance_from_wake_cuts, docs/free-surface.md), empty if not converged", "Cw = R_w / (rho/2 U^2 S); sinkage: dynamic, m and / Lpp, + deeper; trim: dynamic, deg and rad, "
@@ -960,19 +976,37 @@ real points_per_wavelength_for_cells(const SteadyProblem& p, const FreeSurfaceGr
   return best;
 }
 
+/// The S-175 at the paper's resolution, nonlinear with free attitude: the hull panels of
+/// plan.s175_paper and the cells per wavelength that give about the paper's cell count.
+struct PaperResolutionRun {
+  SteadyProblem problem;
+  SteadyOptions options;
+  Run run;
+};
+
+PaperResolutionRun solve_at_paper_resolution(const Plan& plan, const S175Case& s175, const std::string& label) {
+  PaperResolutionRun r{s175_problem(s175, plan.s175_paper.length_panels, plan.s175_paper.girth_panels),
+                       s175.spec.steady, {}};
+  r.options.mode = SteadyMode::nonlinear;
+  r.options.free_attitude = true;
+  r.options.grid.points_per_wavelength =
+      points_per_wavelength_for_cells(r.problem, r.options.grid, paper_free_surface_panels);
+  r.run = solve(r.problem, r.options,
+                fmt::format("S-175{} at the paper's resolution ({:.2f} points per wavelength, hull {}x{})", label,
+                            r.options.grid.points_per_wavelength, plan.s175_paper.length_panels,
+                            plan.s175_paper.girth_panels));
+  return r;
+}
+
 std::vector<std::string> run_s175_paper(const Plan& plan, const fs::path& folder) {
-  const S175Case s175 = load_s175();
-  const SteadyProblem problem = s175_problem(s175, plan.s175_paper.length_panels, plan.s175_paper.girth_panels);
-  SteadyOptions options = s175.spec.steady;
-  options.mode = SteadyMode::nonlinear;
-  options.free_attitude = true;
-  options.grid.points_per_wavelength =
-      points_per_wavelength_for_cells(problem, options.grid, paper_free_surface_panels);
-  const Run run = solve(problem, options,
-                        fmt::format("S-175 at the paper's resolution ({:.2f} points per wavelength, hull {}x{})",
-                                    options.grid.points_per_wavelength, plan.s175_paper.length_panels,
-                                    plan.s175_paper.girth_panels));
+  const PaperResolutionRun paper_run = solve_at_paper_resolution(plan, load_s175(), "");
+  const PaperResolutionRun wall_run =
+      solve_at_paper_resolution(plan, load_s175(AboveWaterline::wall_sided), ", wall-sided above the waterline,");
+  const SteadyProblem& problem = paper_run.problem;
+  const SteadyOptions& options = paper_run.options;
+  const Run& run = paper_run.run;
   const SteadySolution& s = run.s;
+  const SteadySolution& w = wall_run.run.s;
   const real L = problem.length_m;
 
   real regrid = 0, assembly = 0, factorisation = 0, evaluation = 0;
@@ -991,28 +1025,32 @@ std::vector<std::string> run_s175_paper(const Plan& plan, const fs::path& folder
   const real n = real(std::max<size_t>(1, s.history.size()));
   const std::vector<Row> rows = {
       {"hull_panels_half", std::to_string(s.hull_mesh.mesh.panel_count()), std::to_string(paper_hull_panels),
-       "-", "final wetted mesh; requested 35 x 18"},
+       "-", "final wetted mesh; requested 35 x 18", std::to_string(w.hull_mesh.mesh.panel_count())},
       {"free_surface_cells_half", std::to_string(s.grid.size()), std::to_string(paper_free_surface_panels), "-",
-       "default domain"},
+       "default domain", std::to_string(w.grid.size())},
       {"points_per_wavelength", num(options.grid.points_per_wavelength, 4), "", "-",
-       "chosen to give the cell count nearest the paper's"},
-      {"sinkage_over_Lpp", num(s.dynamic_sinkage_m() / L), num(paper_sinkage_over_lpp), "-", "+ deeper"},
-      {"sinkage", num(s.dynamic_sinkage_m()), num(paper_sinkage_over_lpp * L), "m", "+ deeper"},
+       "chosen to give the cell count nearest the paper's", num(wall_run.options.grid.points_per_wavelength, 4)},
+      {"sinkage_over_Lpp", num(s.dynamic_sinkage_m() / L), num(paper_sinkage_over_lpp), "-", "+ deeper",
+       num(w.dynamic_sinkage_m() / L)},
+      {"sinkage", num(s.dynamic_sinkage_m()), num(paper_sinkage_over_lpp * L), "m", "+ deeper",
+       num(w.dynamic_sinkage_m())},
       {"trim", num(s.dynamic_trim_rad()), num(paper_trim_rad_bow_down), "rad",
-       "+ bow down; paper: 0.00045 aft, unit presumed rad"},
+       "+ bow down; paper: 0.00045 aft, unit presumed rad", num(w.dynamic_trim_rad())},
       {"trim_deg", num(s.dynamic_trim_rad() * 180 / pi), num(paper_trim_rad_bow_down * 180 / pi), "deg",
-       "+ bow down"},
-      {"Cw", num(s.wave_resistance_coefficient), "", "-", "R_w / (rho/2 U^2 S), S wetted surface at rest"},
+       "+ bow down", num(w.dynamic_trim_rad() * 180 / pi)},
+      {"Cw", num(s.wave_resistance_coefficient), "", "-", "R_w / (rho/2 U^2 S), S wetted surface at rest",
+       num(w.wave_resistance_coefficient)},
       {"Cw_wave_cut", num(wake_cut_cw(s)), "", "-",
-       "the same from the wave pattern behind the ship (wave_resistance_from_wake_cuts)"},
-      {"wave_resistance", num(s.wave_resistance_N), "", "N", ""},
-      {"iterations", std::to_string(s.history.size()), std::to_string(paper_iterations), "-", s.message},
-      {"converged", s.converged ? "true" : "false", "true", "-", ""},
-      {"regrid_per_iteration", num(regrid / n, 4), "", "s", "mean wall time"},
-      {"assembly_per_iteration", num(assembly / n, 4), "", "s", "mean wall time"},
-      {"factorisation_per_iteration", num(factorisation / n, 4), "", "s", "mean wall time"},
-      {"evaluation_per_iteration", num(evaluation / n, 4), "", "s", "mean wall time"},
-      {"total_seconds", num(run.seconds, 4), "", "s", "wall time of the whole solve"},
+       "the same from the wave pattern behind the ship (wave_resistance_from_wake_cuts)", num(wake_cut_cw(w))},
+      {"wave_resistance", num(s.wave_resistance_N), "", "N", "", num(w.wave_resistance_N)},
+      {"iterations", std::to_string(s.history.size()), std::to_string(paper_iterations), "-", s.message,
+       std::to_string(w.history.size())},
+      {"converged", s.converged ? "true" : "false", "true", "-", "", w.converged ? "true" : "false"},
+      {"regrid_per_iteration", num(regrid / n, 4), "", "s", "mean wall time", ""},
+      {"assembly_per_iteration", num(assembly / n, 4), "", "s", "mean wall time", ""},
+      {"factorisation_per_iteration", num(factorisation / n, 4), "", "s", "mean wall time", ""},
+      {"evaluation_per_iteration", num(evaluation / n, 4), "", "s", "mean wall time", ""},
+      {"total_seconds", num(run.seconds, 4), "", "s", "wall time of the whole solve", ""},
   };
   const std::string setup =
       "Case: examples/s175.yaml (its Fn, environment, CG; mass rho * volume at the reference draft), hull "
@@ -1025,8 +1063,10 @@ std::vector<std::string> run_s175_paper(const Plan& plan, const fs::path& folder
              "trim 0.00045 aft, no unit given, presumably rad, i.e. -0.00045 rad bow-down positive; converged "
              "in three steps; no experiment) and sec. 7 (631 hull, 1430 free-surface panels on one half)",
              "sinkage and trim dynamic (from the floating position at rest); residual history and per-step "
-             "times in s175_paper_history.csv"},
-            {"quantity", "ours", "paper", "unit", "note"}, rows);
+             "times in s175_paper_history.csv (of the ours column)",
+             "ours_wall_sided: the same with hull.offsets.above_waterline: wall_sided (the sides vertical above "
+             "the reference waterline, docs/geometry.md)"},
+            {"quantity", "ours", "paper", "unit", "note", "ours_wall_sided"}, rows);
   write_csv(folder / "s175_paper_history.csv",
             {"Seakeep steady validation: S-175 at the paper's resolution, residual history, " + quick_note(plan),
              setup,
@@ -1045,7 +1085,10 @@ std::vector<std::string> run_s175_paper(const Plan& plan, const fs::path& folder
                       s.dynamic_sinkage_m() / L, paper_sinkage_over_lpp, s.dynamic_trim_rad(),
                       paper_trim_rad_bow_down, s.wave_resistance_coefficient, s.history.size(),
                       s.converged ? "converged" : "NOT CONVERGED", regrid / n, assembly / n, factorisation / n,
-                      evaluation / n)};
+                      evaluation / n),
+          fmt::format("  wall-sided above the waterline: sinkage/L {:.5f}, trim {:+.5f} rad, Cw {:.4e}, {} it., {}",
+                      w.dynamic_sinkage_m() / L, w.dynamic_trim_rad(), w.wave_resistance_coefficient,
+                      w.history.size(), w.converged ? "converged" : "NOT CONVERGED")};
 }
 
 // ---------------------------------------------------------------------------------------
