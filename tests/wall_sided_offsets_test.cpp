@@ -9,6 +9,8 @@
 #include "geometry/hydrostatics.hpp"
 #include "geometry/offsets_hull.hpp"
 #include "geometry/wall_sided_offsets.hpp"
+#include "io/case_file.hpp"
+#include "io/hull_loader.hpp"
 #include "io/offsets_reader.hpp"
 #include "support/test_paths.hpp"
 
@@ -119,6 +121,15 @@ TEST(wall_sided_offsets, S175SternDownHasNoTransomToWet) {
   };
   EXPECT_GT(transom_area(lofted), 1.0);  // m2 on the half
   EXPECT_EQ(transom_area(wall), 0.0);
+}
+
+// The case file's key reaches the hull the commands build.
+TEST(wall_sided_offsets, CaseFileKeyReachesTheHull) {
+  CaseFile spec = read_case_file(testing::source_dir() / "examples/s175.yaml");
+  EXPECT_EQ(load_hull(spec.hull)->description().find("wall-sided"), std::string::npos);
+  std::get<OffsetsHullSpec>(spec.hull.source).above_waterline = AboveWaterline::wall_sided;
+  EXPECT_NE(load_hull(spec.hull)->description().find("wall-sided above 9.5 m above the baseline"),
+            std::string::npos);
 }
 
 }  // namespace

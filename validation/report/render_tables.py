@@ -158,6 +158,10 @@ def wigley_profile():
     return lines
 
 
+GRID_STUDY_CASES = {"wigley_fn030": "Wigley Fn 0.30", "s175_fn0275": "S-175 Fn 0.275",
+                    "s175_fn0275_wall_sided": "S-175 Fn 0.275, wall-sided above the waterline"}
+
+
 def steady_grid_convergence():
     """Sec. 4.7: Cw (pressure and wave cut), sinkage and trim on three grids, Wigley Fn 0.3
     and S-175 Fn 0.275."""
@@ -166,7 +170,7 @@ def steady_grid_convergence():
     by_case = {}
     for r in rows("steady/grid_convergence.csv"):
         by_case.setdefault(r["case"], []).append(r)
-    names = {"wigley_fn030": "Wigley Fn 0.30", "s175_fn0275": "S-175 Fn 0.275"}
+    names = GRID_STUDY_CASES
 
     def marked(change):
         return f"**{change:+.1f} %**" if abs(change) >= 5 else f"{change:+.1f} %"
@@ -221,13 +225,16 @@ def wigley_trim_split():
 def s175_paper():
     """Sec. 4.8: the S-175 at the paper's resolution against the paper's computation."""
     t = {r["quantity"]: r for r in rows("steady/s175_paper.csv")}
-    return ["| | Seakeep | paper (computed) |", "|---|---|---|",
-            f"| sinkage / Lpp | {float(t['sinkage_over_Lpp']['ours']):.5f} | {float(t['sinkage_over_Lpp']['paper']):.4f} |",
-            f"| trim (rad, + bow down) | {float(t['trim']['ours']):+.5f} | {float(t['trim']['paper']):+.5f} "
+
+    def both(key, form):
+        return " | ".join(f"{float(t[key][c]):{form}}".replace("e-0", "e-") for c in ("ours", "ours_wall_sided"))
+    return ["| | Seakeep | Seakeep, wall-sided above the waterline | paper (computed) |", "|---|---|---|---|",
+            f"| sinkage / Lpp | {both('sinkage_over_Lpp', '.5f')} | {float(t['sinkage_over_Lpp']['paper']):.4f} |",
+            f"| trim (rad, + bow down) | {both('trim', '+.5f')} | {float(t['trim']['paper']):+.5f} "
             f"(0.00045 by the stern) |",
-            f"| steps | {t['iterations']['ours']} | {t['iterations']['paper']} |",
-            f"| Cw | {float(t['Cw']['ours']):.2g} | - |".replace("e-0", "e-"),
-            f"| Cw from the wave cut | {float(t['Cw_wave_cut']['ours']):.1e} | - |".replace("e-0", "e-")]
+            f"| steps | {t['iterations']['ours']} | {t['iterations']['ours_wall_sided']} | {t['iterations']['paper']} |",
+            f"| Cw | {both('Cw', '.1e')} | - |",
+            f"| Cw from the wave cut | {both('Cw_wave_cut', '.1e')} | - |"]
 
 
 def wigley3_means():
@@ -280,10 +287,10 @@ def rao_peaks(relative, levels):
     return table, sizes
 
 
-def s175_grid_convergence():
-    """Sec. 5.7: the RAO peaks on four grids; the change between the two finest."""
+def graded_rao_peaks(csv_name):
+    """Sec. 5.7: the RAO peaks on the four graded grids; the change between the two finest."""
     levels = ("coarse", "medium", "fine", "finer")
-    table, sizes = rao_peaks("seakeeping/s175_grid_convergence.csv", levels)
+    table, sizes = rao_peaks(csv_name, levels)
     lines = ["| variant | mode | " + " | ".join(f"{l} ({sizes[l]})" for l in levels) + " | fine to finer |",
              "|---|---|---|---|---|---|---|"]
     for variant in ("full", "classical"):
@@ -294,6 +301,15 @@ def s175_grid_convergence():
             text = f"{change:+.1f} %"
             lines.append(f"| {variant} | {mode} | " + " | ".join(cells) + f" | {'**' + text + '**' if abs(change) >= 5 else text} |")
     return lines
+
+
+def s175_grid_convergence():
+    return graded_rao_peaks("seakeeping/s175_grid_convergence.csv")
+
+
+def s175_wall_sided_grid_convergence():
+    """Sec. 5.7: the same with the hull wall-sided above the waterline."""
+    return graded_rao_peaks("seakeeping/s175_wall_sided_grid_convergence.csv")
 
 
 def verification_cells(values, spacings, form):
@@ -325,7 +341,7 @@ def steady_grid_verification():
     """Sec. 4.7: grid verification (grid_verification.py) of the three finest converged
     levels of each hull; h = N^(-1/2), N the hull panels and free-surface cells."""
     lines = list(VERIFICATION_HEADER)
-    names = {"wigley_fn030": "Wigley Fn 0.30", "s175_fn0275": "S-175 Fn 0.275"}
+    names = GRID_STUDY_CASES
     quantities = (("Cw", "Cw"), ("Cw_wave_cut", "Cw, wave cut"), ("sinkage_over_L", "sinkage/L"),
                   ("trim_rad", "trim (rad)"))
     by_case = {}
@@ -376,12 +392,12 @@ def s175_band_h2_convergence():
     return band_convergence("seakeeping/s175_band_h2_convergence.csv")
 
 
-def s175_grid_verification():
+def graded_rao_verification(csv_name):
     """Sec. 5.7: grid verification of the RAO peaks on the three finest of the four
     grids; h = N^(-1/2), N the hull panels and free-surface points."""
     lines = list(VERIFICATION_HEADER)
     lines[0] = lines[0].replace("| case |", "| variant |").replace("| quantity |", "| peak |")
-    table, _ = rao_peaks("seakeeping/s175_grid_convergence.csv", ("medium", "fine", "finer"))
+    table, _ = rao_peaks(csv_name, ("medium", "fine", "finer"))
     for variant in ("full", "classical"):
         for i, mode in enumerate(("heave", "pitch")):
             finest = [table[(variant, mode, level)] for level in ("medium", "fine", "finer")]
@@ -390,6 +406,14 @@ def s175_grid_verification():
             lines.append(verification_row(variant if i == 0 else " ", mode,
                                           [float(r["peak_amplitude_nd"]) for r in finest], spacings, ".3f"))
     return lines
+
+
+def s175_grid_verification():
+    return graded_rao_verification("seakeeping/s175_grid_convergence.csv")
+
+
+def s175_wall_sided_grid_verification():
+    return graded_rao_verification("seakeeping/s175_wall_sided_grid_convergence.csv")
 
 
 def unit_test_figures():
@@ -407,7 +431,9 @@ TABLES = {"unit_test_figures": unit_test_figures, "thin_ship": thin_ship, "thin_
           "wigley3_means": wigley3_means, "s175_variants": s175_variants,
           "s175_grid_convergence": s175_grid_convergence, "steady_grid_verification": steady_grid_verification,
           "s175_grid_verification": s175_grid_verification, "s175_band_convergence": s175_band_convergence,
-          "s175_band_h2_convergence": s175_band_h2_convergence}
+          "s175_band_h2_convergence": s175_band_h2_convergence,
+          "s175_wall_sided_grid_convergence": s175_wall_sided_grid_convergence,
+          "s175_wall_sided_grid_verification": s175_wall_sided_grid_verification}
 BLOCK = re.compile(r"(<!-- begin generated: (\w+) -->\n)(.*?)(<!-- end generated: \2 -->)", re.S)
 
 

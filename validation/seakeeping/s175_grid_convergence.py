@@ -4,18 +4,21 @@
 Usage: /usr/bin/python3 validation/seakeeping/s175_grid_convergence.py COARSE MEDIUM FINE FINER
        /usr/bin/python3 validation/seakeeping/s175_grid_convergence.py --band MEDIUM FINE FINER
        /usr/bin/python3 validation/seakeeping/s175_grid_convergence.py --band-h2 MEDIUM FINE FINER
+       /usr/bin/python3 validation/seakeeping/s175_grid_convergence.py --wall-sided COARSE MEDIUM FINE FINER
   each a results folder of `./build/seakeep run validation/seakeeping/cases/s175_grid_<level>.yaml`,
   with --band of `.../s175_band_<level>.yaml` (the same levels with square unsteady cells
   out to 0.3 Lpp), with --band-h2 of `.../s175_band_h2_<level>.yaml` (those with the
   unsteady sources 2 spacings high); scripts/validate-seakeeping-grids.sh runs them all and
-  then this.
+  then this. With --wall-sided, the graded levels with the hull wall-sided above the
+  waterline (validation/seakeeping/s175_wall_sided.sh runs them).
 The peak of a curve: the vertex of the parabola through its largest sample and the two
 neighbours (the frequencies are 0.05 apart in omega sqrt(L/g)); the largest sample is also
 printed. Prints, per variant and mode, the peak height and frequency on each level and
 the change between levels; writes validation/results/seakeeping/s175_grid_convergence.csv
 and, with matplotlib, docs/figures/seakeeping_s175_grid_convergence.png (with --band:
 s175_band_convergence.csv and seakeeping_s175_band_convergence.png; with --band-h2:
-s175_band_h2_convergence.csv and seakeeping_s175_band_h2_convergence.png).
+s175_band_h2_convergence.csv and seakeeping_s175_band_h2_convergence.png; with --wall-sided:
+s175_wall_sided_grid_convergence.csv and seakeeping_s175_wall_sided_grid_convergence.png).
 """
 import csv
 import json
@@ -30,7 +33,10 @@ BAND = {"levels": ["medium", "fine", "finer"], "name": "band", "cases": "s175_ba
         "grids": "three grids, square unsteady cells out to 0.3 Lpp"}
 BAND_H2 = {"levels": ["medium", "fine", "finer"], "name": "band_h2", "cases": "s175_band_h2_{medium,fine,finer}.yaml",
            "grids": "three grids, square unsteady cells out to 0.3 Lpp, unsteady sources 2 spacings high"}
-STUDIES = {"--band": BAND, "--band-h2": BAND_H2}
+WALL_SIDED = {"levels": ["coarse", "medium", "fine", "finer"], "name": "wall_sided_grid",
+              "cases": "s175_grid_{coarse,medium,fine,finer}.yaml with hull.offsets.above_waterline: wall_sided",
+              "grids": "four grids, hull wall-sided above the waterline"}
+STUDIES = {"--band": BAND, "--band-h2": BAND_H2, "--wall-sided": WALL_SIDED}
 MODES = ["heave", "pitch"]
 
 

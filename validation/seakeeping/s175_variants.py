@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """The S-175 at Fn 0.275 in head seas: the paper's four variants side by side.
 
-Usage: /usr/bin/python3 validation/seakeeping/s175_variants.py RESULTS_DIR
-  RESULTS_DIR holds raos.csv of `./build/seakeep run examples/s175.yaml -o RESULTS_DIR`.
+Usage: /usr/bin/python3 validation/seakeeping/s175_variants.py [--print-only] RESULTS_DIR
+  RESULTS_DIR holds raos.csv of `./build/seakeep run examples/s175.yaml -o RESULTS_DIR`
+  (or of a copy of it); --print-only prints and writes nothing.
 Prints the table of docs/validation.md sec. 5.6 (heave/A, pitch/(kA), surge/A per variant),
 the differences the paper discusses (method.md sec. 6), and the largest sway, roll and yaw
 at 150 deg; writes validation/results/seakeeping/s175_variants.csv and, with matplotlib,
@@ -28,9 +29,14 @@ def read_raos(path):
 
 
 def main():
-    if len(sys.argv) != 2:
+    arguments = sys.argv[1:]
+    print_only = arguments[:1] == ["--print-only"]
+    if print_only:
+        arguments = arguments[1:]
+    if len(arguments) != 1:
         sys.exit(__doc__)
-    table = read_raos(os.path.join(sys.argv[1], "raos.csv"))
+    folder = arguments[0]
+    table = read_raos(os.path.join(folder, "raos.csv"))
     omegas = sorted({k[1] for k in table if k[0] == 180})
     out_rows = []
     print("omega_nd  mode   " + " ".join(f"{v:>20s}" for v in VARIANTS))
@@ -68,11 +74,13 @@ def main():
             w, a = max(values, key=lambda x: x[1])
             print(f"150 deg, full: largest {mode} {a:.3f} at omega_nd {w:.3f}")
 
+    if print_only:
+        return
     results = os.path.join(ROOT, "validation", "results", "seakeeping")
     os.makedirs(results, exist_ok=True)
     with open(os.path.join(results, "s175_variants.csv"), "w", newline="") as f:
         f.write("# S-175, Fn 0.275, head seas: amplitude_nd per variant (heave/A, pitch/(kA), surge/A)\n")
-        f.write(f"# written by validation/seakeeping/s175_variants.py from {sys.argv[1]}/raos.csv\n")
+        f.write(f"# written by validation/seakeeping/s175_variants.py from {folder}/raos.csv\n")
         w = csv.writer(f)
         w.writerow(["omega_nd", "mode"] + VARIANTS)
         w.writerows(out_rows)

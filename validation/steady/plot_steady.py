@@ -197,9 +197,16 @@ def grid_convergence(csv_folder, fig_folder):
     for row_axes, (case, title) in zip(axes, cases):
         sel = sorted((r for r in rows if r["case"] == case), key=lambda r: int(r["level"]))
         x = [number(r["points_per_wavelength"]) for r in sel]
+        # The same hull wall-sided above the waterline (docs/geometry.md), where computed.
+        wall = sorted((r for r in rows if r["case"] == case + "_wall_sided" and r["converged"] == "true"),
+                      key=lambda r: int(r["level"]))
         for ax, (key, name, label, scale) in zip(row_axes, quantities):
             y = [scale * number(r[key]) for r in sel]
-            ax.plot(x, y, "o-", color="tab:red")
+            ax.plot(x, y, "o-", color="tab:red", label="hull as the offsets give it" if wall else None)
+            if wall:
+                ax.plot([number(r["points_per_wavelength"]) for r in wall], [scale * number(r[key]) for r in wall],
+                        "s--", color="tab:blue", label="wall-sided above the waterline")
+                ax.legend(fontsize=6.5, loc="lower right")
             for xi, yi, r in zip(x, y, sel):
                 ax.annotate(f"hull {r['hull_panels']}\n{r['free_surface_cells']} cells"
                             + ("" if r["converged"] == "true" else "\nNOT CONVERGED"),
