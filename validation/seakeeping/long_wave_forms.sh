@@ -18,14 +18,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 
-if [[ $# -gt 0 ]]; then
-  echo "usage: $0" >&2
-  exit 2
-fi
-if [[ ! -x build/seakeep ]]; then
-  echo "$0: ./build/seakeep not found; run 'bash scripts/test.sh' first" >&2
-  exit 1
-fi
+source scripts/script-checks.sh
+no_arguments "$@"
+need_built_seakeep
 
 runs=$(mktemp -d)
 copies=()
