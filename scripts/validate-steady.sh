@@ -9,7 +9,7 @@
 #     resolution;
 #   - CSV files into validation/results/steady/, figures into docs/figures/steady_*.png
 #     (matplotlib from Debian's /usr/bin/python3).
-# Takes about 27 minutes on a 2-core machine (the thin-ship parts and the Wigley Cw sweep are
+# Takes about 29 minutes on a 2-core machine (the thin-ship parts and the Wigley Cw sweep are
 # most of it; the parts' times are in validation/results/steady/run_times.csv).
 #
 # Usage: scripts/validate-steady.sh [--quick]

@@ -4,7 +4,7 @@
 # that are generated from them (validation/report/render_tables.py; the blocks between
 # `<!-- begin generated: ... -->` and `<!-- end generated: ... -->`). The prose around them
 # is written by hand: read it against the new numbers.
-#   1. scripts/validate-steady.sh           steady flow, sec. 4.3-4.8   (about 27 min)
+#   1. scripts/validate-steady.sh           steady flow, sec. 4.3-4.8   (about 29 min)
 #   2. scripts/validate-seakeeping.sh       Journee's Wigley III, 5.5   (about 1 min)
 #   3. seakeep run examples/s175.yaml       the paper's variants, 5.6   (about 1 min)
 #   4. validation/seakeeping/long_wave_forms.sh  long waves, 5.4        (30 s)

@@ -10,9 +10,10 @@ namespace seakeep {
 /// value there (y linear between the tabulated points, as the lofting takes it). A
 /// station that crosses that height gets a point on it; one whose first point lies above
 /// it keeps its heights with half-breadth 0; one that ends below it is unchanged. Points
-/// at or below the height are kept as they are, so the hull under that waterline, and
-/// everything computed from it at that draft, is the same. `note` of the result says
-/// what was done, for descriptions of the hull.
+/// at or below the height are kept as they are, so every station is the same under it.
+/// Between stations the lofted hull can differ a little just under it, where the new
+/// point gives the faired sections a vertex (2e-4 m on the S-175, docs/geometry.md).
+/// `note` of the result says what was done, for descriptions of the hull.
 OffsetTable wall_sided_above(const OffsetTable& table, real z_above_baseline_m);
 
 }  // namespace seakeep
