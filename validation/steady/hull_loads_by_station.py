@@ -14,7 +14,15 @@ balance the weight and its moment. Then the same for the flat end faces looking 
 (n_x < -0.999: a transom cap where the wetted hull reaches a blunt aft end of its lines).
 With two or more runs it prints each later run's difference from the first, bin by bin.
 Only the wetted panels (role 0) count.
+
+It also splits p0 = p_v - rho g z into the part of the flow's speed, p_v = rho/2 (U^2 -
+|v|^2) = p0 + rho g z, and the hydrostatic part, and prints F_z and M_y of p_v per bin
+and the x where its vertical force acts, -M_y / F_z (the moment of its z n_x part
+included). The ship sinks under that force, and trims bow down if it acts forward of the
+centre of flotation, by the stern if aft of it. rho and g come from the run's steady.json
+(rho = 2 R_w / (Cw U^2 S), g = U^2 / (Fn^2 Lpp)).
 """
+import json
 import sys
 
 import numpy as np
@@ -48,11 +56,23 @@ def read_hull(path):
     return points, polygons, scalars
 
 
-def loads_by_station(path, edges):
-    """F_z, M_y and F_x per x bin over the whole hull, from the half hull's panels, and
-    F_x, area and mean pressure of the aft-facing end faces."""
+def density_and_gravity(run):
+    """rho and g of a steady run, from the definitions of Cw and Fn in its steady.json."""
+    with open(f"{run}/steady.json") as f:
+        s = json.load(f)
+    u = s["speed_m_s"]
+    rho = 2 * s["wave_resistance_N"] / (s["Cw"] * u * u * s["Cw_reference_area_m2"])
+    lpp = s["sinkage_m"] / s["sinkage_over_Lpp"]
+    return rho, u * u / (s["froude"] ** 2 * lpp)
+
+
+def loads_by_station(path, edges, rho_g):
+    """F_z, M_y and F_x per x bin over the whole hull, from the half hull's panels; F_z and
+    M_y of the speed part p0 + rho g z alone; and F_x, area and mean pressure of the
+    aft-facing end faces."""
     points, polygons, s = read_hull(path)
     force, moment, surge = np.zeros(len(edges) - 1), np.zeros(len(edges) - 1), np.zeros(len(edges) - 1)
+    speed_force, speed_moment = np.zeros(len(edges) - 1), np.zeros(len(edges) - 1)
     end_faces = {"surge": 0.0, "area": 0.0, "pressure_area": 0.0}
     for polygon, area, role, p in zip(polygons, s["area"], s["role"], s["pressure_Pa"]):
         if role != 0:
@@ -70,11 +90,14 @@ def loads_by_station(path, edges):
             force[b] += -2 * p * normal[2] * area
             moment[b] += -2 * p * (centre[2] * normal[0] - centre[0] * normal[2]) * area
             surge[b] += -2 * p * normal[0] * area
+            p_speed = p + rho_g * centre[2]
+            speed_force[b] += -2 * p_speed * normal[2] * area
+            speed_moment[b] += -2 * p_speed * (centre[2] * normal[0] - centre[0] * normal[2]) * area
         if normal[0] < -0.999:
             end_faces["surge"] += -2 * p * normal[0] * area
             end_faces["area"] += 2 * area
             end_faces["pressure_area"] += 2 * p * area
-    return force, moment, surge, end_faces
+    return force, moment, surge, (speed_force, speed_moment), end_faces
 
 
 def main(argv):
@@ -90,7 +113,9 @@ def main(argv):
     labels = " ".join(f"[{edges[i]:g},{edges[i + 1]:g})" for i in range(len(edges) - 1))
     results = []
     for run in runs:
-        force, moment, surge, end = loads_by_station(f"{run}/steady_hull.vtk", np.array(edges, dtype=float))
+        rho, g = density_and_gravity(run)
+        force, moment, surge, (speed_force, speed_moment), end = loads_by_station(
+            f"{run}/steady_hull.vtk", np.array(edges, dtype=float), rho * g)
         results.append((run, force, moment, surge))
         print(f"{run}: F_z {force.sum():.4e} N, M_y {moment.sum():.4e} N m (+ bow down), "
               f"F_x {surge.sum():.4e} N (+ forward) over x {edges[0]:g} to {edges[-1]:g} m")
@@ -98,6 +123,10 @@ def main(argv):
         print("  F_z (MN)     " + " ".join(f"{v / 1e6:9.2f}" for v in force))
         print("  M_y (MN m)   " + " ".join(f"{v / 1e6:9.1f}" for v in moment))
         print("  F_x (kN)     " + " ".join(f"{v / 1e3:9.1f}" for v in surge))
+        print(f"  speed part p0 + rho g z (rho {rho:.6g} kg/m3, g {g:.6g} m/s2): F_z {speed_force.sum():.4e} N, "
+              f"M_y {speed_moment.sum():.4e} N m, its vertical force at x {-speed_moment.sum() / speed_force.sum():.2f} m")
+        print("    F_z (MN)   " + " ".join(f"{v / 1e6:9.2f}" for v in speed_force))
+        print("    M_y (MN m) " + " ".join(f"{v / 1e6:9.1f}" for v in speed_moment))
         if end["area"] > 0:
             print(f"  end faces looking aft: {end['area']:.3g} m2, mean p0 {end['pressure_area'] / end['area']:.4g} Pa, "
                   f"F_x {end['surge']:.4e} N (+ forward)")
