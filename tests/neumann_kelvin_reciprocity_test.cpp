@@ -23,8 +23,6 @@
 #include <iostream>
 #include <stdexcept>
 
-#include "bem/double_body.hpp"
-#include "seakeeping/rigid_body_modes.hpp"
 #include "seakeeping/unsteady_domain.hpp"
 #include "seakeeping/wave_loads.hpp"
 #include "support/case_problem.hpp"
@@ -57,30 +55,15 @@ real pressure_form_miss(const WaveLoads& loads) {
   return std::abs(f35 + f53) / (std::abs(f35) + std::abs(f53));
 }
 
-/// dphi/dn of mode k's unit radiation potential at speed +U (`sign` +1) or -U (-1): i omega
-/// n_k + sign m_k, m the uniform stream's m-terms (they change sign with the speed).
-Eigen::VectorXcd radiation_normal_derivative(const UnsteadyDomain& d, const HullPoints& hull, real omega_e,
-                                             int mode, real sign) {
-  const complex i(0, 1);
-  Eigen::VectorXcd out(d.hull.panel_count());
-  for (Index p = 0; p < d.hull.panel_count(); ++p) {
-    const Vec3& x = hull.points[size_t(p)];
-    const Vec3& n = hull.normals[size_t(p)];
-    const Vec6 m = m_terms(x, n, d.hull_flow[size_t(p)].velocity, d.hull_flow[size_t(p)].hessian);
-    out[p] = i * omega_e * generalised_normal(x, n)[mode] + sign * m[mode];
-  }
-  return out;
-}
-
 /// The three terms for phi = phi_k(U), psi = phi_j(-U).
 GreenIdentity reciprocity(const UnsteadyDomain& d, const HullPoints& hull, const WaveLoads& loads,
                           const std::vector<Index>& mirror, const std::vector<WaterlinePanel>& waterline,
                           int j, int k) {
   const real w = loads.omega_e;
-  const HullField phi = testing::field_from_loads(d, loads, k, radiation_normal_derivative(d, hull, w, k, 1));
+  const HullField phi = testing::field_from_loads(d, loads, k, testing::radiation_normal_derivative(d, hull, w, k, 1));
   const HullField forward_j = testing::field_from_loads(d, loads, j, {});
   const HullField psi =
-      testing::mirrored(forward_j, mirror, testing::mirror_sign(j), radiation_normal_derivative(d, hull, w, j, -1));
+      testing::mirrored(forward_j, mirror, testing::mirror_sign(j), testing::radiation_normal_derivative(d, hull, w, j, -1));
   return testing::green_identity(d, hull, waterline, w, phi, psi);
 }
 

@@ -17,7 +17,9 @@
 #include <map>
 #include <vector>
 
+#include "bem/double_body.hpp"
 #include "kernels/source_sets.hpp"
+#include "seakeeping/rigid_body_modes.hpp"
 #include "seakeeping/unsteady_domain.hpp"
 #include "seakeeping/wave_loads.hpp"
 
@@ -100,6 +102,21 @@ struct HullPoints {
 inline HullPoints hull_points(const UnsteadyDomain& d) {
   const PanelSources panels(d.hull, ImageSystem::symmetric_in_y());
   return {panels.collocation_points(), panels.collocation_normals()};
+}
+
+/// dphi/dn of mode k's unit radiation potential at speed +U (`sign` +1) or -U (-1): i omega
+/// n_k + sign m_k, m the uniform stream's m-terms (they change sign with the speed).
+inline Eigen::VectorXcd radiation_normal_derivative(const UnsteadyDomain& d, const HullPoints& hull, real omega_e,
+                                                    int mode, real sign) {
+  const complex i(0, 1);
+  Eigen::VectorXcd out(d.hull.panel_count());
+  for (Index p = 0; p < d.hull.panel_count(); ++p) {
+    const Vec3& x = hull.points[size_t(p)];
+    const Vec3& n = hull.normals[size_t(p)];
+    const Vec6 m = m_terms(x, n, d.hull_flow[size_t(p)].velocity, d.hull_flow[size_t(p)].hessian);
+    out[p] = i * omega_e * generalised_normal(x, n)[mode] + sign * m[mode];
+  }
+  return out;
 }
 
 /// A potential on the y >= 0 half hull at the collocation points: its value, its
