@@ -60,29 +60,25 @@ TEST(HaskindRelation, DiffractionAgreesWithTheReverseSpeedRadiationOnWigleyIII) 
   const std::vector<real> wavelengths_over_l = {1.25, 1.5, 1.75, 2.0};
   const std::vector<Level> levels = {{40, 12, 15}, {60, 18, 21}};  // the case's hull, and finer
   for (const Level& level : levels) {
-    const testing::LoadedCase c =
-        testing::load_case("examples/wigley3_journee.yaml", level.length_panels, level.girth_panels);
-    SteadyOptions steady;
-    steady.grid.points_per_wavelength = level.points_per_wavelength;
-    WaveLoadSolver solver(classical_domain(c.problem, steady), false, Vec3::Zero());
-    const UnsteadyDomain& d = solver.domain();
-    const HullPoints hull = testing::hull_points(d);
-    const testing::ForeAftMirror mirror = testing::fore_aft_mirror(d.hull);
-    const auto waterline = testing::waterline_panels(d.hull);
+    const testing::ClassicalWigleyIII w =
+        testing::classical_wigley_iii(level.length_panels, level.girth_panels, level.points_per_wavelength);
+    const UnsteadyDomain& d = w.domain();
+    const testing::LoadedCase& c = w.c;
+    const HullPoints& hull = w.hull;
     std::cout << fmt::format("hull {} x {}, {} cells per Kelvin wavelength ({} + {} unknowns on the half)\n",
                              level.length_panels, level.girth_panels, level.points_per_wavelength,
                              d.hull.panel_count(), d.source_points.size());
     for (const real lambda_over_l : wavelengths_over_l) {
       const real k = 2 * pi / (lambda_over_l * c.problem.length_m);
       const IncidentWave wave{std::sqrt(k * d.g), pi, d.g};  // head seas
-      const WaveLoads loads = solver.solve(wave, true);
+      const WaveLoads loads = w.solver->solve(wave, true);
       const HullField phi = testing::field_from_loads(d, loads, diffraction_pressure_column,
                                                       diffraction_normal_derivative(hull, wave));
       for (const int j : {heave, pitch}) {
         const HullField forward = testing::field_from_loads(d, loads, j, {});
-        const HullField psi = testing::mirrored(forward, mirror.panel, testing::mirror_sign(j),
+        const HullField psi = testing::mirrored(forward, w.mirror.panel, testing::mirror_sign(j),
                                                 testing::radiation_normal_derivative(d, hull, loads.omega_e, j, -1));
-        const GreenIdentity t = testing::green_identity(d, hull, waterline, loads.omega_e, phi, psi);
+        const GreenIdentity t = testing::green_identity(d, hull, w.waterline, loads.omega_e, phi, psi);
         std::cout << fmt::format(
             "  lambda/L {:.2f} (omega_e sqrt(L/g) {:.2f}, tau {:.2f}), {}: |I| {:.4g}, |J| {:.4g}, |L| {:.4g}; "
             "|I - J| {:.3f}, with the waterline term |I - J + L| {:.4f} (of |I| + |J|); "

@@ -31,7 +31,6 @@
 namespace seakeep {
 namespace {
 
-using testing::fore_aft_mirror;
 using testing::ForeAftMirror;
 using testing::GreenIdentity;
 using testing::HullField;
@@ -79,22 +78,20 @@ TEST(NeumannKelvinReciprocity, WaterlineTermClosesTheIdentityOnWigleyIII) {
   const std::vector<real> omegas_nd = {2.5, 3.5, 4.5};
   const std::vector<Level> levels = {{40, 12, 15}, {60, 18, 21}};
   for (const Level& level : levels) {
-    const testing::LoadedCase c =
-        testing::load_case("examples/wigley3_journee.yaml", level.length_panels, level.girth_panels);
-    SteadyOptions steady;
-    steady.grid.points_per_wavelength = level.points_per_wavelength;
-    WaveLoadSolver solver(classical_domain(c.problem, steady), false, Vec3::Zero());
-    const UnsteadyDomain& d = solver.domain();
-    const HullPoints hull = testing::hull_points(d);
-    const ForeAftMirror mirror = fore_aft_mirror(d.hull);
-    const std::vector<WaterlinePanel> waterline = testing::waterline_panels(d.hull);
+    testing::ClassicalWigleyIII w =
+        testing::classical_wigley_iii(level.length_panels, level.girth_panels, level.points_per_wavelength);
+    const UnsteadyDomain& d = w.domain();
+    const testing::LoadedCase& c = w.c;
+    const HullPoints& hull = w.hull;
+    const ForeAftMirror& mirror = w.mirror;
+    const std::vector<WaterlinePanel>& waterline = w.waterline;
     std::cout << fmt::format("hull {} x {}, {} cells per Kelvin wavelength ({} + {} unknowns on the half, "
                              "{} waterline panels; mirror centroids at most {:.1e} L apart)\n",
                              level.length_panels, level.girth_panels, level.points_per_wavelength,
                              d.hull.panel_count(), d.source_points.size(), waterline.size(), mirror.largest_distance_m / c.problem.length_m);
     for (const real w_nd : omegas_nd) {
       const real omega_e = w_nd * std::sqrt(c.problem.g / c.problem.length_m);
-      const WaveLoads loads = solve_head_seas(solver, omega_e);
+      const WaveLoads loads = solve_head_seas(*w.solver, omega_e);
       ASSERT_NEAR(loads.omega_e, omega_e, 1e-9 * omega_e);
       // (j, k) = (pitch, heave): the one pair the mirror does not make trivial.
       const GreenIdentity t = reciprocity(d, hull, loads, mirror.panel, waterline, pitch, heave);

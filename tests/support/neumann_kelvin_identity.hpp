@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <memory>
 #include <vector>
 
 #include "bem/double_body.hpp"
@@ -22,6 +23,7 @@
 #include "seakeeping/rigid_body_modes.hpp"
 #include "seakeeping/unsteady_domain.hpp"
 #include "seakeeping/wave_loads.hpp"
+#include "support/case_problem.hpp"
 
 namespace seakeep::testing {
 
@@ -102,6 +104,29 @@ struct HullPoints {
 inline HullPoints hull_points(const UnsteadyDomain& d) {
   const PanelSources panels(d.hull, ImageSystem::symmetric_in_y());
   return {panels.collocation_points(), panels.collocation_normals()};
+}
+
+/// Journee's Wigley III (examples/wigley3_journee.yaml) at its Fn in the classical problem,
+/// with `length_panels` x `girth_panels` hull panels and `points_per_wavelength` cells per
+/// Kelvin wavelength: the solver and what the identity needs of its hull.
+struct ClassicalWigleyIII {
+  LoadedCase c;
+  std::unique_ptr<WaveLoadSolver> solver;
+  HullPoints hull;
+  ForeAftMirror mirror;
+  std::vector<WaterlinePanel> waterline;
+  const UnsteadyDomain& domain() const { return solver->domain(); }
+};
+
+inline ClassicalWigleyIII classical_wigley_iii(int length_panels, int girth_panels, real points_per_wavelength) {
+  ClassicalWigleyIII w{load_case("examples/wigley3_journee.yaml", length_panels, girth_panels), {}, {}, {}, {}};
+  SteadyOptions steady;
+  steady.grid.points_per_wavelength = points_per_wavelength;
+  w.solver = std::make_unique<WaveLoadSolver>(classical_domain(w.c.problem, steady), false, Vec3::Zero());
+  w.hull = hull_points(w.domain());
+  w.mirror = fore_aft_mirror(w.domain().hull);
+  w.waterline = waterline_panels(w.domain().hull);
+  return w;
 }
 
 /// dphi/dn of mode k's unit radiation potential at speed +U (`sign` +1) or -U (-1): i omega
