@@ -9,7 +9,7 @@
 #   3. seakeep run examples/s175.yaml       the paper's variants, 5.6   (about 1 min)
 #   4. validation/seakeeping/long_wave_forms.sh  long waves, 5.4        (30 s)
 #   5. scripts/validate-seakeeping-grids.sh grid convergence, 5.7       (about 30 min)
-#      validation/seakeeping/s175_wall_sided.sh  the same, wall-sided   (about 19 min)
+#      validation/seakeeping/s175_wall_sided.sh  the same, wall-sided   (about 12 min)
 #   6. every unit-test executable, keeping what it prints (validation/report/unit_test_figures.py;
 #      the figures sec. 1-5 quote, into validation/results/unit_test_figures.txt)
 #   7. render the generated tables and the test printout, then check them against the results.

@@ -13,7 +13,7 @@
 #   3. examples/s175.yaml in both forms, head seas, with the paper's differences that
 #      s175_variants.py prints (its files are not rewritten).
 # Each run takes a temporary copy of its case file (next to it, for its relative paths).
-# Needs ./build/seakeep (`bash scripts/test.sh` builds it). Running time: about 19 min,
+# Needs ./build/seakeep (`bash scripts/test.sh` builds it). Running time: about 12 min,
 # most of it the finer level (9 min).
 #
 # Usage: validation/seakeeping/s175_wall_sided.sh
