@@ -47,7 +47,8 @@ TEST(CliSteady, WigleyExampleConvergesAndWritesItsResults) {
   EXPECT_EQ(j["seakeep_output"], "steady");
   EXPECT_TRUE(j["converged"].get<bool>());
   EXPECT_NEAR(j["froude"].get<double>(), 0.3, 1e-12);
-  for (const char* key : {"speed_m_s", "wave_resistance_N", "Cw", "sinkage_m", "trim_deg", "iterations"})
+  for (const char* key : {"speed_m_s", "water_density_kg_m3", "gravity_m_s2", "wave_resistance_N", "Cw", "sinkage_m",
+                          "trim_deg", "iterations"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_GT(j["wave_resistance_N"].get<double>(), 0);
   EXPECT_GT(j["sinkage_m"].get<double>(), 0);

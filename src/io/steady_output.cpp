@@ -33,6 +33,8 @@ json steady_summary_json(const SteadySolution& s) {
   json j;
   j["froude"] = s.froude();
   j["speed_m_s"] = s.problem.speed_m_s;
+  j["water_density_kg_m3"] = s.problem.rho;
+  j["gravity_m_s2"] = s.problem.g;
   j["mode"] = mode_name(s.options.mode);
   j["attitude"] = s.options.free_attitude && s.options.mode == SteadyMode::nonlinear ? "free" : "fixed";
   j["converged"] = s.converged;

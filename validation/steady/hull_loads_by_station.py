@@ -19,8 +19,7 @@ It also splits p0 = p_v - rho g z into the part of the flow's speed, p_v = rho/2
 |v|^2) = p0 + rho g z, and the hydrostatic part, and prints F_z and M_y of p_v per bin
 and the x where its vertical force acts, -M_y / F_z (the moment of its z n_x part
 included). The ship sinks under that force, and trims bow down if it acts forward of the
-centre of flotation, by the stern if aft of it. rho and g come from the run's steady.json
-(rho = 2 R_w / (Cw U^2 S), g = U^2 / (Fn^2 Lpp)).
+centre of flotation, by the stern if aft of it. rho and g come from the run's steady.json.
 """
 import json
 import sys
@@ -57,13 +56,10 @@ def read_hull(path):
 
 
 def density_and_gravity(run):
-    """rho and g of a steady run, from the definitions of Cw and Fn in its steady.json."""
+    """rho and g of a steady run, as its steady.json records them."""
     with open(f"{run}/steady.json") as f:
         s = json.load(f)
-    u = s["speed_m_s"]
-    rho = 2 * s["wave_resistance_N"] / (s["Cw"] * u * u * s["Cw_reference_area_m2"])
-    lpp = s["sinkage_m"] / s["sinkage_over_Lpp"]
-    return rho, u * u / (s["froude"] ** 2 * lpp)
+    return s["water_density_kg_m3"], s["gravity_m_s2"]
 
 
 def loads_by_station(path, edges, rho_g):
