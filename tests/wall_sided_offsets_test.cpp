@@ -54,15 +54,7 @@ TEST(wall_sided_offsets, S175UnderTheWaterlineIsTheSameHull) {
   const OffsetsHull lofted(s175_table(), s175_length_m, s175_draft_m);
   const OffsetsHull wall(wall_sided_above(s175_table(), s175_draft_m), s175_length_m, s175_draft_m);
   EXPECT_NE(wall.description().find("wall-sided above 9.5 m above the baseline"), std::string::npos);
-  // Half-breadth of a section (y, z) polyline, keel up, at height z.
-  auto breadth_at = [](const std::vector<Vec2>& section, real z) {
-    for (std::size_t i = 1; i < section.size(); ++i)
-      if (section[i].y() >= z && section[i].y() > section[i - 1].y()) {
-        const real w = (z - section[i - 1].y()) / (section[i].y() - section[i - 1].y());
-        if (w >= 0) return (1 - w) * section[i - 1].x() + w * section[i].x();
-      }
-    return section.back().y() >= z ? section.back().x() : 0.0;
-  };
+  auto breadth_at = [](const std::vector<Vec2>& section, real z) { return section_half_breadth(section, z); };
   int sections_with_flare = 0;
   real largest_near_waterline = 0;
   for (real x = lofted.x_aft(); x <= lofted.x_fore(); x += 0.5) {

@@ -18,6 +18,13 @@ struct OffsetStation {
   int first_line = 0;            ///< line of the file where the station starts (for messages)
 };
 
+/// Half-breadth of a section given as (y, z) points up from the keel (z never decreasing):
+/// y linear in z between the points, 0 below the first and the last point's above the
+/// last. Where several points share a height (a flat bottom or a step) the limit from above
+/// or from below is taken, as asked. Serves stations in the table's frame and lofted
+/// sections in the body frame alike.
+real section_half_breadth(const std::vector<Vec2>& points, real z, bool from_above = true);
+
 struct OffsetTable {
   std::string source;            ///< file it was read from
   std::string note;              ///< how the table was changed after reading, if it was

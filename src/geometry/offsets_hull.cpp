@@ -12,27 +12,6 @@ namespace seakeep {
 
 namespace {
 
-// Half-breadth of a station at height z, y linear between its points and 0 below its
-// first point. At a height where the station has several points (a flat bottom or a
-// horizontal step) the limit from below or from above is taken, as asked.
-real half_breadth_at(const std::vector<Vec2>& points, real z, bool from_above) {
-  if (z < points.front().y() || (z == points.front().y() && !from_above)) {
-    return z < points.front().y() ? 0.0 : points.front().x();
-  }
-  if (z >= points.back().y()) return points.back().x();
-  // First point strictly above z (from above) or at/above z (from below).
-  const auto it = from_above
-                      ? std::upper_bound(points.begin(), points.end(), z,
-                                         [](real v, const Vec2& p) { return v < p.y(); })
-                      : std::lower_bound(points.begin(), points.end(), z,
-                                         [](const Vec2& p, real v) { return p.y() < v; });
-  const Vec2& hi = *it;
-  const Vec2& lo = *(it - 1);
-  if (hi.y() == lo.y()) return from_above ? hi.x() : lo.x();
-  const real w = (z - lo.y()) / (hi.y() - lo.y());
-  return (1 - w) * lo.x() + w * hi.x();
-}
-
 // Fritsch-Carlson derivative at node k of the data (x, y) with n nodes: the weighted
 // harmonic mean of the neighbouring secants, zero at a local extremum; one-sided and
 // shape-preserving at the ends (Moler, Numerical Computing with MATLAB, sec. 3.6).
@@ -72,6 +51,24 @@ bool has_step_at(const std::vector<Vec2>& points, real z) {
 }
 
 }  // namespace
+
+real section_half_breadth(const std::vector<Vec2>& points, real z, bool from_above) {
+  if (z < points.front().y() || (z == points.front().y() && !from_above)) {
+    return z < points.front().y() ? 0.0 : points.front().x();
+  }
+  if (z >= points.back().y()) return points.back().x();
+  // First point strictly above z (from above) or at/above z (from below).
+  const auto it = from_above
+                      ? std::upper_bound(points.begin(), points.end(), z,
+                                         [](real v, const Vec2& p) { return v < p.y(); })
+                      : std::lower_bound(points.begin(), points.end(), z,
+                                         [](const Vec2& p, real v) { return p.y() < v; });
+  const Vec2& hi = *it;
+  const Vec2& lo = *(it - 1);
+  if (hi.y() == lo.y()) return from_above ? hi.x() : lo.x();
+  const real w = (z - lo.y()) / (hi.y() - lo.y());
+  return (1 - w) * lo.x() + w * hi.x();
+}
 
 OffsetsHull::OffsetsHull(OffsetTable table, real length_m, real draft_m,
                          std::optional<real> nose_length_m)
@@ -151,7 +148,7 @@ std::vector<Vec2> OffsetsHull::section(real x) const {
   for (int k = 0; k < count; ++k) xs[k] = stations_[first + k].x;
   const int at = static_cast<int>(lo - first);
   auto faired = [&](real z, bool from_above) {
-    for (int k = 0; k < count; ++k) ys[k] = half_breadth_at(stations_[first + k].points, z, from_above);
+    for (int k = 0; k < count; ++k) ys[k] = section_half_breadth(stations_[first + k].points, z, from_above);
     return monotone_cubic(xs.data(), ys.data(), count, at, x);
   };
   std::vector<Vec2> points;

@@ -170,7 +170,6 @@ def steady_grid_convergence():
     by_case = {}
     for r in rows("steady/grid_convergence.csv"):
         by_case.setdefault(r["case"], []).append(r)
-    names = GRID_STUDY_CASES
 
     def marked(change):
         return f"**{change:+.1f} %**" if abs(change) >= 5 else f"{change:+.1f} %"
@@ -178,7 +177,7 @@ def steady_grid_convergence():
     for case, levels in by_case.items():
         converged = [r for r in levels if r["converged"] == "true"]
         for i, r in enumerate(levels):
-            label = names.get(case, case) if i == 0 else " "
+            label = GRID_STUDY_CASES.get(case, case) if i == 0 else " "
             grid = f"{round(float(r['points_per_wavelength']))} / {r['hull_panels'].replace('x', ' × ')}"
             if r["converged"] != "true":
                 lines.append(f"| {label} | {grid} | diverged at step {r['iterations']} | | | |")
@@ -341,7 +340,6 @@ def steady_grid_verification():
     """Sec. 4.7: grid verification (grid_verification.py) of the three finest converged
     levels of each hull; h = N^(-1/2), N the hull panels and free-surface cells."""
     lines = list(VERIFICATION_HEADER)
-    names = GRID_STUDY_CASES
     quantities = (("Cw", "Cw"), ("Cw_wave_cut", "Cw, wave cut"), ("sinkage_over_L", "sinkage/L"),
                   ("trim_rad", "trim (rad)"))
     by_case = {}
@@ -353,7 +351,7 @@ def steady_grid_verification():
         spacings = [grid_verification.representative_spacing(int(r["hull_panels_wetted"]) + int(r["free_surface_cells"]))
                     for r in finest]
         for i, (key, quantity) in enumerate(quantities):
-            label = names.get(case, case) if i == 0 else " "
+            label = GRID_STUDY_CASES.get(case, case) if i == 0 else " "
             lines.append(verification_row(label, quantity, [float(r[key]) for r in finest], spacings, ".3e"))
     return lines
 

@@ -30,6 +30,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "geometry/equilibrium.hpp"
@@ -905,16 +906,15 @@ std::vector<std::string> run_grid_convergence(const Plan& plan, const fs::path& 
   std::unique_ptr<WigleyCase> wigley;
   grid_convergence_sweep(rows, summary, "wigley_fn030", plan.wigley_levels, wigley_fn030_at(wigley),
                          SteadyOptions{}, plan.grid_convergence_grid);
-  const S175Case s175 = load_s175();
-  grid_convergence_sweep(rows, summary, "s175_fn0275", plan.s175_levels,
-                         [&](const GridLevel& l) { return s175_problem(s175, l.length_panels, l.girth_panels); },
-                         s175.spec.steady, plan.grid_convergence_grid);
-  const S175Case s175_wall_sided = load_s175(AboveWaterline::wall_sided);
-  grid_convergence_sweep(rows, summary, "s175_fn0275_wall_sided", plan.s175_wall_sided_levels,
-                         [&](const GridLevel& l) {
-                           return s175_problem(s175_wall_sided, l.length_panels, l.girth_panels);
-                         },
-                         s175_wall_sided.spec.steady, plan.grid_convergence_grid);
+  // The S-175 as the offsets give it, then wall-sided above the waterline.
+  for (const auto& [name, above, levels] :
+       {std::tuple{"s175_fn0275", AboveWaterline::offsets, plan.s175_levels},
+        std::tuple{"s175_fn0275_wall_sided", AboveWaterline::wall_sided, plan.s175_wall_sided_levels}}) {
+    const S175Case s175 = load_s175(above);
+    grid_convergence_sweep(rows, summary, name, levels,
+                           [&](const GridLevel& l) { return s175_problem(s175, l.length_panels, l.girth_panels); },
+                           s175.spec.steady, plan.grid_convergence_grid);
+  }
   write_csv(folder / "grid_convergence.csv",
             {"Seakeep steady validation: grid convergence of the nonlinear solution (free sinkage and trim, "
              "default SteadyOptions but points_per_wavelength, and no floor on the cells along the hull "
