@@ -4,15 +4,17 @@
 // side is computed; tests/quasi_steady_stiffness_test.cpp asserts the coarsest Wigley grid.
 //
 // Usage: stiffness_validation [OUTPUT_FOLDER] [STEP]
-//        stiffness_validation --scan-trim [wigley]
+//        stiffness_validation --scan-trim [wigley|wall-sided]
 //        stiffness_validation --translation
 //        stiffness_validation --moved-all
+//        stiffness_validation --wall-sided
 // Prints a markdown table of the speed effects (each side's stiffness minus the restoring
 // with the gravity part of a_g alone) and writes OUTPUT_FOLDER/quasi_steady_stiffness.csv
 // (every entry of both sides). STEP: the steady side's steps, in Lpp of sinkage and in rad
 // of trim (default 1e-3). About 6 min. --scan-trim: the S-175's medium level held at its
 // equilibrium trim plus -4 ... 4 steps of 2.5e-4 rad, the pitch moment and its change per
-// step (1 min; `wigley`: the coarsest Wigley III level). --translation: the zero-frequency
+// step (1 min; `wigley`: the coarsest Wigley III level; `wall-sided`: the S-175 medium level
+// wall-sided above the waterline). --translation: the zero-frequency
 // surge and sway problems against their exact solution, the steady flow moved along x or
 // y, phi_j = -d Phi / dx_j, on the same six grids (2 min): the free-surface condition
 // applied to -d Phi / dx; with the hull Hessian's m-terms (RadiationSteadyFlow::hull_hessian)
@@ -22,7 +24,9 @@
 // stiffness's parts. --moved-all: the table with a second linear side, every mode's
 // radiation as the moved steady flow (RadiationSteadyFlow::moved_all_modes), and the size
 // of its heave forcing on the surface, L0 psi_3 = -g B, beside the hull and away from it
-// (about 7 min).
+// (about 7 min). --wall-sided: the --moved-all table for the S-175's three grids and the
+// finer level of sec. 5.7 (70 x 35 panels, 30 cells), the hull wall-sided above the
+// waterline (hull.offsets.above_waterline: wall_sided).
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -33,6 +37,7 @@
 #include <numeric>
 #include <stdexcept>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "geometry/equilibrium.hpp"
@@ -52,6 +57,7 @@ struct Level {
   const char* example;
   int length_panels, girth_panels;
   real points_per_wavelength;
+  bool wall_sided = false;  ///< hull.offsets.above_waterline: wall_sided
 };
 
 const char* row_names[] = {"surge force", "heave force", "pitch moment"};
@@ -73,6 +79,7 @@ SteadyProblem problem_at(const Level& level, CaseModel& model) {
   CaseFile spec = read_case_file(fs::path(SEAKEEP_SOURCE_DIR) / level.example);
   spec.hull_mesh.length_panels = level.length_panels;
   spec.hull_mesh.girth_panels = level.girth_panels;
+  if (level.wall_sided) std::get<OffsetsHullSpec>(spec.hull.source).above_waterline = AboveWaterline::wall_sided;
   model = build_case_model(spec);
   return steady_problem_for(model, floating_position_at_rest(model));
 }
@@ -278,10 +285,23 @@ void print_heave_forcing(const UnsteadyDomain& d, real g) {
                            largest);
 }
 
-/// The table and CSV over the six grids; `out` empty: the table only. `moved_all_modes`:
+/// The S-175's grids of the study and one finer (the finer level of sec. 5.7), with the
+/// hull wall-sided above the waterline.
+std::vector<Level> wall_sided_levels() {
+  std::vector<Level> levels;
+  for (Level level : study_levels())
+    if (std::string(level.label) == "S-175") levels.push_back(level);
+  levels.push_back({"S-175", "examples/s175.yaml", 70, 35, 30});
+  for (Level& level : levels) {
+    level.label = "S-175, wall-sided";
+    level.wall_sided = true;
+  }
+  return levels;
+}
+
+/// The table and CSV over `levels`; `out` empty: the table only. `moved_all_modes`:
 /// the table with the moved steady flow's linear side beside the run's (no CSV).
-int sweep(const fs::path& out, real step, bool moved_all_modes = false) {
-  const std::vector<Level> levels = study_levels();
+int sweep(const std::vector<Level>& levels, const fs::path& out, real step, bool moved_all_modes = false) {
   std::string csv =
       "# The zero-frequency limit of the full variant against the steady solver's derivative (docs/validation.md\n"
       "# sec. 5.3b), written by validation/seakeeping/stiffness_validation.cpp. Rows: force or moment (N, N m about\n"
@@ -339,8 +359,9 @@ int sweep(const fs::path& out, real step, bool moved_all_modes = false) {
 
 int main(int argc, char** argv) {
   const std::string first = argc >= 2 ? argv[1] : "";
-  if (argc > 3 || ((first == "--translation" || first == "--moved-all") && argc != 2)) {
-    std::cerr << "usage: stiffness_validation [OUTPUT_FOLDER] [STEP] | --scan-trim [wigley] | --translation | --moved-all\n";
+  if (argc > 3 || ((first == "--translation" || first == "--moved-all" || first == "--wall-sided") && argc != 2)) {
+    std::cerr << "usage: stiffness_validation [OUTPUT_FOLDER] [STEP] | --scan-trim [wigley|wall-sided] | --translation | --moved-all | "
+                 "--wall-sided\n";
     return 2;
   }
   try {
@@ -349,10 +370,14 @@ int main(int argc, char** argv) {
       for (const Level& level : levels) translation(level);
       return 0;
     }
-    if (first == "--moved-all") return sweep(fs::path(), 1e-3, true);
-    // The coarsest Wigley III level, or the S-175's medium one.
-    if (first == "--scan-trim") return scan_trim(argc == 3 && std::string(argv[2]) == "wigley" ? levels[0] : levels[4]);
-    return sweep(first.empty() ? fs::path() : fs::path(first), argc == 3 ? std::stod(argv[2]) : 1e-3);
+    if (first == "--moved-all") return sweep(levels, fs::path(), 1e-3, true);
+    if (first == "--wall-sided") return sweep(wall_sided_levels(), fs::path(), 1e-3, true);
+    // The coarsest Wigley III level, or the S-175's medium one (as given or wall-sided).
+    if (first == "--scan-trim") {
+      const std::string which = argc == 3 ? argv[2] : "";
+      return scan_trim(which == "wigley" ? levels[0] : which == "wall-sided" ? wall_sided_levels()[1] : levels[4]);
+    }
+    return sweep(levels, first.empty() ? fs::path() : fs::path(first), argc == 3 ? std::stod(argv[2]) : 1e-3);
   } catch (const std::exception& e) {
     std::cerr << "stiffness_validation: " << e.what() << '\n';
     return 1;
