@@ -7,7 +7,7 @@
 //        stiffness_validation --scan-trim [wigley|wall-sided]
 //        stiffness_validation --translation
 //        stiffness_validation --moved-all
-//        stiffness_validation --wall-sided
+//        stiffness_validation --wall-sided [STEP]
 // Prints a markdown table of the speed effects (each side's stiffness minus the restoring
 // with the gravity part of a_g alone) and writes OUTPUT_FOLDER/quasi_steady_stiffness.csv
 // (every entry of both sides). STEP: the steady side's steps, in Lpp of sinkage and in rad
@@ -359,9 +359,9 @@ int sweep(const std::vector<Level>& levels, const fs::path& out, real step, bool
 
 int main(int argc, char** argv) {
   const std::string first = argc >= 2 ? argv[1] : "";
-  if (argc > 3 || ((first == "--translation" || first == "--moved-all" || first == "--wall-sided") && argc != 2)) {
+  if (argc > 3 || ((first == "--translation" || first == "--moved-all") && argc != 2)) {
     std::cerr << "usage: stiffness_validation [OUTPUT_FOLDER] [STEP] | --scan-trim [wigley|wall-sided] | --translation | --moved-all | "
-                 "--wall-sided\n";
+                 "--wall-sided [STEP]\n";
     return 2;
   }
   try {
@@ -371,7 +371,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (first == "--moved-all") return sweep(levels, fs::path(), 1e-3, true);
-    if (first == "--wall-sided") return sweep(wall_sided_levels(), fs::path(), 1e-3, true);
+    if (first == "--wall-sided") return sweep(wall_sided_levels(), fs::path(), argc == 3 ? std::stod(argv[2]) : 1e-3, true);
     // The coarsest Wigley III level, or the S-175's medium one (as given or wall-sided).
     if (first == "--scan-trim") {
       const std::string which = argc == 3 ? argv[2] : "";
