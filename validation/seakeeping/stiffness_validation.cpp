@@ -26,7 +26,8 @@
 // of its heave forcing on the surface, L0 psi_3 = -g B, beside the hull and away from it
 // (about 7 min). --wall-sided: the --moved-all table for the S-175's three grids and the
 // finer level of sec. 5.7 (70 x 35 panels, 30 cells), the hull wall-sided above the
-// waterline (hull.offsets.above_waterline: wall_sided).
+// waterline (hull.offsets.above_waterline: wall_sided); STEP as above. The table modes print
+// each grid's surge-force speed effects on stderr.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -331,6 +332,12 @@ int sweep(const std::vector<Level>& levels, const fs::path& out, real step, bool
     std::cerr << fmt::format("  the linear model per unit surge (zero exactly): heave force {:.4e} N/m, pitch moment {:.4e} N m/m; "
                              "body origin {:.4f} m below the earth origin\n",
                              k.surge_column(0), k.surge_column(1), k.origin_depth_m);
+    // The surge force per unit heave and pitch (the couplings that set the long-wave surge,
+    // docs/validation.md sec. 5.6): speed effect, steady / linear.
+    std::cerr << fmt::format("  surge force speed effect, steady / linear: per unit heave {:.4e} / {:.4e} N/m, per unit pitch "
+                             "{:.4e} / {:.4e} N/rad\n",
+                             k.steady(0, 0) - k.gravity(0, 0), k.linear(0, 0) - k.gravity(0, 0),
+                             k.steady(0, 1) - k.gravity(0, 1), k.linear(0, 1) - k.gravity(0, 1));
     auto cell = [&](int r, int c) {
       std::string text = fmt::format("{:.4g} / {:.4g} ({:+.1f} %)", k.steady(r, c) - k.gravity(r, c),
                                      k.linear(r, c) - k.gravity(r, c), 100 * k.speed_effect_error(r, c));
