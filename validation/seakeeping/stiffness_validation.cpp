@@ -24,8 +24,8 @@
 // stiffness's parts. --moved-all: the table with a second linear side, every mode's
 // radiation as the moved steady flow (RadiationSteadyFlow::moved_all_modes), and the size
 // of its heave forcing on the surface, L0 psi_3 = -g B, beside the hull and away from it
-// (about 7 min). --wall-sided: the --moved-all table for the S-175's three grids and the
-// finer level of sec. 5.7 (70 x 35 panels, 30 cells), the hull wall-sided above the
+// (about 7 min). --wall-sided: the --moved-all table for the S-175's three grids and two
+// finer levels of sec. 5.7 (60 x 30 and 70 x 35 panels, 25 and 30 cells), the hull wall-sided above the
 // waterline (hull.offsets.above_waterline: wall_sided); STEP as above. The table modes print
 // each grid's surge-force speed effects on stderr.
 #include <fmt/format.h>
@@ -286,12 +286,13 @@ void print_heave_forcing(const UnsteadyDomain& d, real g) {
                            largest);
 }
 
-/// The S-175's grids of the study and one finer (the finer level of sec. 5.7), with the
-/// hull wall-sided above the waterline.
+/// The S-175's grids of the study and two finer (the level between and the finer level of
+/// sec. 5.7), with the hull wall-sided above the waterline.
 std::vector<Level> wall_sided_levels() {
   std::vector<Level> levels;
   for (Level level : study_levels())
     if (std::string(level.label) == "S-175") levels.push_back(level);
+  levels.push_back({"S-175", "examples/s175.yaml", 60, 30, 25});
   levels.push_back({"S-175", "examples/s175.yaml", 70, 35, 30});
   for (Level& level : levels) {
     level.label = "S-175, wall-sided";
