@@ -102,7 +102,7 @@ std::vector<real> steady_elevation_at(const SteadySolution& steady, const std::v
 }
 
 UnsteadyDomain steady_domain(const SteadySolution& steady, real hull_offset_fraction,
-                             const FreeSurfaceGridOptions* grid_options) {
+                             const FreeSurfaceGridOptions* grid_options, bool aft_body_cap) {
   if (!steady.flow) throw std::invalid_argument("unsteady problem: the steady solution has no flow");
   const SteadyFlow& flow = *steady.flow;
   const SteadyProblem& problem = steady.problem;
@@ -149,7 +149,7 @@ UnsteadyDomain steady_domain(const SteadySolution& steady, real hull_offset_frac
     if (std::abs(points[i].x() - x_cap) <= band)
       for (int k = 0; k < 3; ++k) cap[k] = std::max(cap[k], std::abs(d.hull_flow[i].hessian(0, k)));
   for (size_t i = 0; i < points.size(); ++i) {
-    if (points[i].x() >= x_cap) continue;
+    if (!aft_body_cap || points[i].x() >= x_cap) continue;
     Mat3& h = d.hull_flow[i].hessian;
     for (int k = 0; k < 3; ++k) {
       h(0, k) = std::clamp(h(0, k), -cap[k], cap[k]);

@@ -80,7 +80,8 @@ UnsteadyDomain classical_domain(const SteadyProblem& problem, const SteadyOption
 /// (a transom cap one panel wide) it is the sources' Hessian `hull_offset_fraction` of
 /// the panel's size off the panel. In the aft body its x-derivatives are capped at their
 /// largest value at 80 % Lpp from the bow (method.md sec. 4.4: the components H_xx, H_xy,
-/// H_xz, clipped in magnitude, sign kept).
+/// H_xz, clipped in magnitude, sign kept); `aft_body_cap` false leaves them as they are
+/// (for studies of what the cap does: docs/validation.md sec. 5.3b).
 ///
 /// With `grid_options` the free surface is a grid of its own instead of the steady
 /// solver's: stations from the static waterline's ends as the steady grid's, inner edge
@@ -89,8 +90,9 @@ UnsteadyDomain classical_domain(const SteadyProblem& problem, const SteadyOption
 /// g zeta + |grad Phi|^2 / 2 = U^2 / 2 (Newton steps in zeta from zeta = 0, slope
 /// g + a_z kept at least g/2 as in the steady iteration). On the steady grid's own cells
 /// this gives back the steady elevation, to 3.7e-9 m in tests/unsteady_grid_test.cpp.
-UnsteadyDomain steady_domain(const SteadySolution& steady, real hull_offset_fraction = 0.25,
-                             const FreeSurfaceGridOptions* grid_options = nullptr);
+constexpr real default_hull_offset_fraction = 0.25;
+UnsteadyDomain steady_domain(const SteadySolution& steady, real hull_offset_fraction = default_hull_offset_fraction,
+                             const FreeSurfaceGridOptions* grid_options = nullptr, bool aft_body_cap = true);
 
 /// The steady wave surface at points (x, y) of the plane, from the dynamic condition on
 /// the steady flow (see steady_domain); `newton_steps` steps from zeta = 0.

@@ -139,11 +139,13 @@ inline WaveLoads zero_frequency_loads(const UnsteadyDomain& domain, real length_
 /// Both sides for one ship and grid. `options` the steady options (grid, tolerance); the
 /// steps are `step` Lpp in sinkage and `step` rad in trim. `moved_all_modes`: the linear
 /// side also with RadiationSteadyFlow::moved_all_modes (linear_moved_all). `inspect`, if
-/// given, sees the equilibrium's unsteady domain.
+/// given, sees the equilibrium's unsteady domain. `aft_body_cap` false: the linear side
+/// without the aft-body cap on the hull Hessian's x-derivatives (steady_domain).
 inline QuasiSteadyStiffness quasi_steady_stiffness(const SteadyProblem& problem, const MassProperties& body,
                                                    const SteadyOptions& options, real step = 1e-3,
                                                    bool moved_all_modes = false,
-                                                   const std::function<void(const UnsteadyDomain&)>& inspect = {}) {
+                                                   const std::function<void(const UnsteadyDomain&)>& inspect = {},
+                                                   bool aft_body_cap = true) {
   using namespace detail;
   QuasiSteadyStiffness out;
   const SteadySolution equilibrium = free_floating_equilibrium(problem, options);
@@ -152,7 +154,7 @@ inline QuasiSteadyStiffness quasi_steady_stiffness(const SteadyProblem& problem,
   out.trim_rad = equilibrium.dynamic_trim_rad();
   out.origin_depth_m = at.sinkage_m;
 
-  const UnsteadyDomain domain = steady_domain(equilibrium);
+  const UnsteadyDomain domain = steady_domain(equilibrium, default_hull_offset_fraction, nullptr, aft_body_cap);
   if (inspect) inspect(domain);
   out.hull_panels = domain.hull.panel_count();
   out.surface_cells = Index(domain.surface_points.size());

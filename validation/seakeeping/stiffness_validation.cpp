@@ -8,6 +8,7 @@
 //        stiffness_validation --translation
 //        stiffness_validation --moved-all
 //        stiffness_validation --wall-sided [STEP]
+//        stiffness_validation --wall-sided-no-cap
 // Prints a markdown table of the speed effects (each side's stiffness minus the restoring
 // with the gravity part of a_g alone) and writes OUTPUT_FOLDER/quasi_steady_stiffness.csv
 // (every entry of both sides). STEP: the steady side's steps, in Lpp of sinkage and in rad
@@ -26,8 +27,10 @@
 // of its heave forcing on the surface, L0 psi_3 = -g B, beside the hull and away from it
 // (about 7 min). --wall-sided: the --moved-all table for the S-175's three grids and two
 // finer levels of sec. 5.7 (60 x 30 and 70 x 35 panels, 25 and 30 cells), the hull wall-sided above the
-// waterline (hull.offsets.above_waterline: wall_sided); STEP as above. The table modes print
-// each grid's surge-force speed effects on stderr.
+// waterline (hull.offsets.above_waterline: wall_sided); STEP as above. --wall-sided-no-cap:
+// the first four of those grids, the m-term form without the aft-body cap on the hull
+// Hessian's x-derivatives (method.md sec. 4.4), which the steady side does not have. The
+// table modes print each grid's surge-force speed effects on stderr.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -303,7 +306,8 @@ std::vector<Level> wall_sided_levels() {
 
 /// The table and CSV over `levels`; `out` empty: the table only. `moved_all_modes`:
 /// the table with the moved steady flow's linear side beside the run's (no CSV).
-int sweep(const std::vector<Level>& levels, const fs::path& out, real step, bool moved_all_modes = false) {
+int sweep(const std::vector<Level>& levels, const fs::path& out, real step, bool moved_all_modes = false,
+          bool aft_body_cap = true) {
   std::string csv =
       "# The zero-frequency limit of the full variant against the steady solver's derivative (docs/validation.md\n"
       "# sec. 5.3b), written by validation/seakeeping/stiffness_validation.cpp. Rows: force or moment (N, N m about\n"
@@ -324,7 +328,7 @@ int sweep(const std::vector<Level>& levels, const fs::path& out, real step, bool
     std::function<void(const UnsteadyDomain&)> inspect;
     if (moved_all_modes) inspect = [&](const UnsteadyDomain& d) { print_heave_forcing(d, problem.g); };
     const testing::QuasiSteadyStiffness k =
-        testing::quasi_steady_stiffness(problem, model.mass, options, step, moved_all_modes, inspect);
+        testing::quasi_steady_stiffness(problem, model.mass, options, step, moved_all_modes, inspect, aft_body_cap);
     const std::string grid = fmt::format("{} x {} / {}", level.length_panels, level.girth_panels, level.points_per_wavelength);
     if (!k.failure.empty()) {
       std::cout << fmt::format("| {} | {} | a steady solve {} | | | |\n", level.label, grid, k.failure);
@@ -367,9 +371,9 @@ int sweep(const std::vector<Level>& levels, const fs::path& out, real step, bool
 
 int main(int argc, char** argv) {
   const std::string first = argc >= 2 ? argv[1] : "";
-  if (argc > 3 || ((first == "--translation" || first == "--moved-all") && argc != 2)) {
+  if (argc > 3 || ((first == "--translation" || first == "--moved-all" || first == "--wall-sided-no-cap") && argc != 2)) {
     std::cerr << "usage: stiffness_validation [OUTPUT_FOLDER] [STEP] | --scan-trim [wigley|wall-sided] | --translation | --moved-all | "
-                 "--wall-sided [STEP]\n";
+                 "--wall-sided [STEP] | --wall-sided-no-cap\n";
     return 2;
   }
   try {
@@ -380,6 +384,11 @@ int main(int argc, char** argv) {
     }
     if (first == "--moved-all") return sweep(levels, fs::path(), 1e-3, true);
     if (first == "--wall-sided") return sweep(wall_sided_levels(), fs::path(), argc == 3 ? std::stod(argv[2]) : 1e-3, true);
+    if (first == "--wall-sided-no-cap") {
+      std::vector<Level> uncapped = wall_sided_levels();
+      uncapped.pop_back();  // the finest: its held solves diverge
+      return sweep(uncapped, fs::path(), 1e-3, false, false);
+    }
     // The coarsest Wigley III level, or the S-175's medium one (as given or wall-sided).
     if (first == "--scan-trim") {
       const std::string which = argc == 3 ? argv[2] : "";
