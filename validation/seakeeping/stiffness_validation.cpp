@@ -26,11 +26,12 @@
 // radiation as the moved steady flow (RadiationSteadyFlow::moved_all_modes), and the size
 // of its heave forcing on the surface, L0 psi_3 = -g B, beside the hull and away from it
 // (about 7 min). --wall-sided: the --moved-all table for the S-175's three grids and two
-// finer levels of sec. 5.7 (60 x 30 and 70 x 35 panels, 25 and 30 cells), the hull wall-sided above the
-// waterline (hull.offsets.above_waterline: wall_sided); STEP as above. --wall-sided-no-cap:
-// the first four of those grids, the m-term form without the aft-body cap on the hull
-// Hessian's x-derivatives (method.md sec. 4.4), which the steady side does not have. The
-// table modes print each grid's surge-force speed effects on stderr.
+// finer levels of sec. 5.7 (60 x 30 and 70 x 35 panels, 25 and 30 cells), the hull
+// wall-sided above the waterline (hull.offsets.above_waterline: wall_sided); STEP as above
+// (10 min). --wall-sided-no-cap: the first four of those grids, the m-term form without
+// the aft-body cap on the hull Hessian's x-derivatives (method.md sec. 4.4), which the
+// steady side does not have (6 min). The table modes print each grid's surge-force speed
+// effects on stderr.
 #include <fmt/format.h>
 
 #include <algorithm>
