@@ -8,7 +8,7 @@
 //        stiffness_validation --translation
 //        stiffness_validation --moved-all
 //        stiffness_validation --wall-sided [STEP]
-//        stiffness_validation --wall-sided-no-cap
+//        stiffness_validation --no-cap
 // Prints a markdown table of the speed effects (each side's stiffness minus the restoring
 // with the gravity part of a_g alone) and writes OUTPUT_FOLDER/quasi_steady_stiffness.csv
 // (every entry of both sides). STEP: the steady side's steps, in Lpp of sinkage and in rad
@@ -28,10 +28,10 @@
 // (about 7 min). --wall-sided: the --moved-all table for the S-175's three grids and two
 // finer levels of sec. 5.7 (60 x 30 and 70 x 35 panels, 25 and 30 cells), the hull
 // wall-sided above the waterline (hull.offsets.above_waterline: wall_sided); STEP as above
-// (10 min). --wall-sided-no-cap: the first four of those grids, the m-term form without
-// the aft-body cap on the hull Hessian's x-derivatives (method.md sec. 4.4), which the
-// steady side does not have (6 min). The table modes print each grid's surge-force speed
-// effects on stderr.
+// (10 min). --no-cap: the six grids and the first four wall-sided ones, the m-term form
+// without the aft-body cap on the hull Hessian's x-derivatives (method.md sec. 4.4), which
+// the steady side does not have (12 min). The table modes print each grid's surge-force
+// speed effects on stderr.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -372,9 +372,9 @@ int sweep(const std::vector<Level>& levels, const fs::path& out, real step, bool
 
 int main(int argc, char** argv) {
   const std::string first = argc >= 2 ? argv[1] : "";
-  if (argc > 3 || ((first == "--translation" || first == "--moved-all" || first == "--wall-sided-no-cap") && argc != 2)) {
+  if (argc > 3 || ((first == "--translation" || first == "--moved-all" || first == "--no-cap") && argc != 2)) {
     std::cerr << "usage: stiffness_validation [OUTPUT_FOLDER] [STEP] | --scan-trim [wigley|wall-sided] | --translation | --moved-all | "
-                 "--wall-sided [STEP] | --wall-sided-no-cap\n";
+                 "--wall-sided [STEP] | --no-cap\n";
     return 2;
   }
   try {
@@ -385,9 +385,10 @@ int main(int argc, char** argv) {
     }
     if (first == "--moved-all") return sweep(levels, fs::path(), 1e-3, true);
     if (first == "--wall-sided") return sweep(wall_sided_levels(), fs::path(), argc == 3 ? std::stod(argv[2]) : 1e-3, true);
-    if (first == "--wall-sided-no-cap") {
-      std::vector<Level> uncapped = wall_sided_levels();
-      uncapped.pop_back();  // the finest: its held solves diverge
+    if (first == "--no-cap") {
+      std::vector<Level> uncapped = levels;
+      const std::vector<Level> wall_sided = wall_sided_levels();
+      uncapped.insert(uncapped.end(), wall_sided.begin(), wall_sided.end() - 1);  // the finest's held solves diverge
       return sweep(uncapped, fs::path(), 1e-3, false, false);
     }
     // The coarsest Wigley III level, or the S-175's medium one (as given or wall-sided).
