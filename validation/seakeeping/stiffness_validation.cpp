@@ -1,5 +1,5 @@
 // The zero-frequency limit of the full variant against the steady solver's derivative, on
-// three grids of Journee's Wigley III (Fn 0.3) and three of the S-175 (Fn 0.275):
+// three grids of Journee's Wigley III (Fn 0.3) and four of the S-175 (Fn 0.275):
 // docs/validation.md sec. 5.3b. tests/support/quasi_steady_stiffness.hpp says how each
 // side is computed; tests/quasi_steady_stiffness_test.cpp asserts the coarsest Wigley grid.
 //
@@ -11,27 +11,35 @@
 //        stiffness_validation --no-cap
 // Prints a markdown table of the speed effects (each side's stiffness minus the restoring
 // with the gravity part of a_g alone) and writes OUTPUT_FOLDER/quasi_steady_stiffness.csv
-// (every entry of both sides). STEP: the steady side's steps, in Lpp of sinkage and in rad
-// of trim (default 1e-3). About 6 min. --scan-trim: the S-175's medium level held at its
-// equilibrium trim plus -4 ... 4 steps of 2.5e-4 rad, the pitch moment and its change per
-// step (1 min; `wigley`: the coarsest Wigley III level; `wall-sided`: the S-175 medium level
-// wall-sided above the waterline). --translation: the zero-frequency
-// surge and sway problems against their exact solution, the steady flow moved along x or
-// y, phi_j = -d Phi / dx_j, on the same six grids (2 min): the free-surface condition
-// applied to -d Phi / dx; with the hull Hessian's m-terms (RadiationSteadyFlow::hull_hessian)
-// the surge pressure -rho V . grad phi_1 + s . grad p0 (zero for the exact solution) in ten
-// bands along the hull; for both forms the hull potentials against -d Phi / dx_j and the
-// radiation force against the restoring's pressure part it must cancel; the roll
-// stiffness's parts. --moved-all: the table with a second linear side, every mode's
-// radiation as the moved steady flow (RadiationSteadyFlow::moved_all_modes), and the size
-// of its heave forcing on the surface, L0 psi_3 = -g B, beside the hull and away from it
-// (about 7 min). --wall-sided: the --moved-all table for the S-175's three grids and two
-// finer levels of sec. 5.7 (60 x 30 and 70 x 35 panels, 25 and 30 cells), the hull
-// wall-sided above the waterline (hull.offsets.above_waterline: wall_sided); STEP as above
-// (10 min). --no-cap: the six grids and the first four wall-sided ones, the m-term form
+// (every entry of both sides), for the three Wigley III grids and four S-175 grids, the
+// fourth the level between fine and finer of sec. 5.7. STEP: the steady side's steps, in
+// Lpp of sinkage and in rad of trim (default 1e-3). About 9 min. Each grid's surge-force
+// speed effects go to stderr.
+//
+// --scan-trim: the S-175's medium level held at its equilibrium trim plus -4 ... 4 steps of
+// 2.5e-4 rad, the pitch moment and its change per step (1 min; `wigley`: the coarsest
+// Wigley III level; `wall-sided`: the S-175 medium level wall-sided above the waterline).
+//
+// --translation: the zero-frequency surge and sway problems against their exact solution,
+// the steady flow moved along x or y, phi_j = -d Phi / dx_j, on the three grids of each
+// hull (2 min): the free-surface condition applied to -d Phi / dx; with the hull Hessian's
+// m-terms (RadiationSteadyFlow::hull_hessian) the surge pressure -rho V . grad phi_1 +
+// s . grad p0 (zero for the exact solution) in ten bands along the hull; for both forms the
+// hull potentials against -d Phi / dx_j and the radiation force against the restoring's
+// pressure part it must cancel; the roll stiffness's parts.
+//
+// --moved-all: the table on the three grids of each hull with a second linear side, every
+// mode's radiation as the moved steady flow (RadiationSteadyFlow::moved_all_modes), and the
+// size of its heave forcing on the surface, L0 psi_3 = -g B, beside the hull and away from
+// it (about 7 min).
+//
+// --wall-sided: the --moved-all table for the S-175's four grids and the finer level of
+// sec. 5.7 (70 x 35 panels, 30 cells), the hull wall-sided above the waterline
+// (hull.offsets.above_waterline: wall_sided); STEP as above (10 min).
+//
+// --no-cap: the table's seven grids and the first four wall-sided ones, the m-term form
 // without the aft-body cap on the hull Hessian's x-derivatives (method.md sec. 4.4), which
-// the steady side does not have (12 min). The table modes print each grid's surge-force
-// speed effects on stderr.
+// the steady side does not have (12 min).
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -290,13 +298,20 @@ void print_heave_forcing(const UnsteadyDomain& d, real g) {
                            largest);
 }
 
-/// The S-175's grids of the study and two finer (the level between and the finer level of
-/// sec. 5.7), with the hull wall-sided above the waterline.
+/// The study's grids and a fourth S-175 grid, the level between fine and finer of sec. 5.7
+/// (60 x 30 panels, 25 cells): the table and CSV's grids.
+std::vector<Level> sweep_levels() {
+  std::vector<Level> levels = study_levels();
+  levels.push_back({"S-175", "examples/s175.yaml", 60, 30, 25});
+  return levels;
+}
+
+/// The S-175's four grids of the sweep and the finer level of sec. 5.7, with the hull
+/// wall-sided above the waterline.
 std::vector<Level> wall_sided_levels() {
   std::vector<Level> levels;
-  for (Level level : study_levels())
+  for (Level level : sweep_levels())
     if (std::string(level.label) == "S-175") levels.push_back(level);
-  levels.push_back({"S-175", "examples/s175.yaml", 60, 30, 25});
   levels.push_back({"S-175", "examples/s175.yaml", 70, 35, 30});
   for (Level& level : levels) {
     level.label = "S-175, wall-sided";
@@ -386,7 +401,7 @@ int main(int argc, char** argv) {
     if (first == "--moved-all") return sweep(levels, fs::path(), 1e-3, true);
     if (first == "--wall-sided") return sweep(wall_sided_levels(), fs::path(), argc == 3 ? std::stod(argv[2]) : 1e-3, true);
     if (first == "--no-cap") {
-      std::vector<Level> uncapped = levels;
+      std::vector<Level> uncapped = sweep_levels();
       const std::vector<Level> wall_sided = wall_sided_levels();
       uncapped.insert(uncapped.end(), wall_sided.begin(), wall_sided.end() - 1);  // the finest's held solves diverge
       return sweep(uncapped, fs::path(), 1e-3, false, false);
@@ -396,7 +411,7 @@ int main(int argc, char** argv) {
       const std::string which = argc == 3 ? argv[2] : "";
       return scan_trim(which == "wigley" ? levels[0] : which == "wall-sided" ? wall_sided_levels()[1] : levels[4]);
     }
-    return sweep(levels, first.empty() ? fs::path() : fs::path(first), argc == 3 ? std::stod(argv[2]) : 1e-3);
+    return sweep(sweep_levels(), first.empty() ? fs::path() : fs::path(first), argc == 3 ? std::stod(argv[2]) : 1e-3);
   } catch (const std::exception& e) {
     std::cerr << "stiffness_validation: " << e.what() << '\n';
     return 1;
