@@ -9,10 +9,10 @@
 #     tables into validation/results/seakeeping/wigley3_*.csv, figures into
 #     docs/figures/seakeeping_wigley3_*.png (matplotlib from Debian's /usr/bin/python3).
 # Then the zero-frequency limit of the full variant against the steady solver's derivative
-# on three grids of the Wigley III and of the S-175 (validation/seakeeping/stiffness_validation.cpp,
+# on three grids of the Wigley III and four of the S-175 (validation/seakeeping/stiffness_validation.cpp,
 # docs/validation.md sec. 5.3b): its table printed, validation/results/seakeeping/quasi_steady_stiffness.csv.
-# Running time: about 7.5 min once built (Fn 0.3 run 21 s, Fn 0.2 run 38 s, the zero-frequency
-# limit about 6 min).
+# Running time: about 10.5 min once built (Fn 0.3 run 21 s, Fn 0.2 run 38 s, the zero-frequency
+# limit about 9 min).
 #
 # Usage: scripts/validate-seakeeping.sh
 set -euo pipefail
