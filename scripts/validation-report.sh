@@ -5,7 +5,7 @@
 # `<!-- begin generated: ... -->` and `<!-- end generated: ... -->`). The prose around them
 # is written by hand: read it against the new numbers.
 #   1. scripts/validate-steady.sh           steady flow, sec. 4.3-4.8   (about 29 min)
-#   2. scripts/validate-seakeeping.sh       Journee's Wigley III, 5.5   (about 1 min)
+#   2. scripts/validate-seakeeping.sh       Wigley III 5.5, zero freq. 5.3b (about 11 min)
 #   3. seakeep run examples/s175.yaml       the paper's variants, 5.6   (about 1 min)
 #   4. validation/seakeeping/long_wave_forms.sh  long waves, 5.4        (30 s)
 #   5. scripts/validate-seakeeping-grids.sh grid convergence, 5.7       (about 30 min)
