@@ -39,7 +39,7 @@
 //
 // --no-cap: the table's seven grids and the first four wall-sided ones, the m-term form
 // without the aft-body cap on the hull Hessian's x-derivatives (method.md sec. 4.4), which
-// the steady side does not have (12 min).
+// the steady side does not have (15 min).
 #include <fmt/format.h>
 
 #include <algorithm>
