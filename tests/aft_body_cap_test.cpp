@@ -18,12 +18,7 @@ namespace {
 
 TEST(AftBodyCap, LimitsTheAftXDerivativesToTheirSizeAtEightyPerCentLength) {
   const testing::LoadedCase wigley = testing::load_case("examples/wigley_classic.yaml", 16, 4);
-  SteadyOptions options;
-  options.grid.points_per_wavelength = 8;
-  options.grid.cells_along_hull = 12;
-  options.grid.side_lengths = 0.6;
-  options.grid.behind_lengths = 0.6;
-  const SteadySolution steady = solve_steady(wigley.problem, options);
+  const SteadySolution steady = solve_steady(wigley.problem, testing::coarse_wigley_steady_options(12));
   ASSERT_TRUE(steady.converged) << steady.message;
 
   const UnsteadyDomain capped = steady_domain(steady);

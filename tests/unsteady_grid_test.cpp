@@ -16,14 +16,7 @@
 namespace seakeep {
 namespace {
 
-SteadyOptions coarse_steady() {
-  SteadyOptions steady;
-  steady.grid.points_per_wavelength = 8;
-  steady.grid.cells_along_hull = 12;
-  steady.grid.side_lengths = 0.6;
-  steady.grid.behind_lengths = 0.6;
-  return steady;
-}
+SteadyOptions coarse_steady() { return testing::coarse_wigley_steady_options(12); }
 
 TEST(UnsteadyGrid, TheDynamicConditionGivesBackTheSteadySurface) {
   const testing::LoadedCase wigley = testing::load_case("examples/wigley_classic.yaml", 16, 4);

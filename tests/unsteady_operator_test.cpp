@@ -15,12 +15,8 @@ namespace {
 
 UnsteadyOperator coarse_wigley_operator() {
   const testing::LoadedCase wigley = testing::load_case("examples/wigley_classic.yaml", 16, 4);
-  SteadyOptions options;
-  options.grid.points_per_wavelength = 8;
-  options.grid.cells_along_hull = 10;
-  options.grid.side_lengths = 0.6;
-  options.grid.behind_lengths = 0.6;
-  return assemble_unsteady_operator(classical_domain(wigley.problem, options), ImageSystem::symmetric_in_y());
+  return assemble_unsteady_operator(classical_domain(wigley.problem, testing::coarse_wigley_steady_options(10)),
+                                    ImageSystem::symmetric_in_y());
 }
 
 TEST(UnsteadyOperator, TheTransposedSystemSolvesTheSameProblem) {

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "io/case_model.hpp"
+#include "steady/steady_solver.hpp"
 #include "support/test_paths.hpp"
 
 namespace seakeep::testing {
@@ -25,6 +26,18 @@ inline LoadedCase load_case(const std::string& example, int length_panels = 0, i
   c.rest = floating_position_at_rest(c.model);
   c.problem = steady_problem_for(c.model, c.rest);
   return c;
+}
+
+/// Steady options for the classic Wigley on a coarse, small free surface (8 cells per
+/// Kelvin wavelength, 0.6 L to the side and behind): fast unit tests of the operators
+/// built on it.
+inline SteadyOptions coarse_wigley_steady_options(int cells_along_hull) {
+  SteadyOptions options;
+  options.grid.points_per_wavelength = 8;
+  options.grid.cells_along_hull = cells_along_hull;
+  options.grid.side_lengths = 0.6;
+  options.grid.behind_lengths = 0.6;
+  return options;
 }
 
 }  // namespace seakeep::testing
