@@ -141,19 +141,21 @@ UnsteadyDomain steady_domain(const SteadySolution& steady, real hull_offset_frac
     d.hull_flow.push_back({steady.hull_velocity[i], hessian[i], steady.hull_pressure_Pa[i]});
 
   // The aft-body cap on the x-derivatives (method.md sec. 4.4).
-  real x_fore = -1e300;
-  for (const Vec3& p : points) x_fore = std::max(x_fore, p.x());
-  const real x_cap = x_fore - 0.8 * problem.length_m, band = 0.03 * problem.length_m;
-  Vec3 cap = Vec3::Zero();
-  for (size_t i = 0; i < points.size(); ++i)
-    if (std::abs(points[i].x() - x_cap) <= band)
-      for (int k = 0; k < 3; ++k) cap[k] = std::max(cap[k], std::abs(d.hull_flow[i].hessian(0, k)));
-  for (size_t i = 0; i < points.size(); ++i) {
-    if (!aft_body_cap || points[i].x() >= x_cap) continue;
-    Mat3& h = d.hull_flow[i].hessian;
-    for (int k = 0; k < 3; ++k) {
-      h(0, k) = std::clamp(h(0, k), -cap[k], cap[k]);
-      h(k, 0) = h(0, k);
+  if (aft_body_cap) {
+    real x_fore = -1e300;
+    for (const Vec3& p : points) x_fore = std::max(x_fore, p.x());
+    const real x_cap = x_fore - 0.8 * problem.length_m, band = 0.03 * problem.length_m;
+    Vec3 cap = Vec3::Zero();
+    for (size_t i = 0; i < points.size(); ++i)
+      if (std::abs(points[i].x() - x_cap) <= band)
+        for (int k = 0; k < 3; ++k) cap[k] = std::max(cap[k], std::abs(d.hull_flow[i].hessian(0, k)));
+    for (size_t i = 0; i < points.size(); ++i) {
+      if (points[i].x() >= x_cap) continue;
+      Mat3& h = d.hull_flow[i].hessian;
+      for (int k = 0; k < 3; ++k) {
+        h(0, k) = std::clamp(h(0, k), -cap[k], cap[k]);
+        h(k, 0) = h(0, k);
+      }
     }
   }
 

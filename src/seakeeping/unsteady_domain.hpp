@@ -90,6 +90,8 @@ UnsteadyDomain classical_domain(const SteadyProblem& problem, const SteadyOption
 /// g zeta + |grad Phi|^2 / 2 = U^2 / 2 (Newton steps in zeta from zeta = 0, slope
 /// g + a_z kept at least g/2 as in the steady iteration). On the steady grid's own cells
 /// this gives back the steady elevation, to 3.7e-9 m in tests/unsteady_grid_test.cpp.
+/// How far off the panel, in its size, the sources' Hessian is taken where the fit has too
+/// few neighbours (steady_domain).
 constexpr real default_hull_offset_fraction = 0.25;
 UnsteadyDomain steady_domain(const SteadySolution& steady, real hull_offset_fraction = default_hull_offset_fraction,
                              const FreeSurfaceGridOptions* grid_options = nullptr, bool aft_body_cap = true);

@@ -320,10 +320,15 @@ std::vector<Level> wall_sided_levels() {
   return levels;
 }
 
-/// The table and CSV over `levels`; `out` empty: the table only. `moved_all_modes`:
-/// the table with the moved steady flow's linear side beside the run's (no CSV).
-int sweep(const std::vector<Level>& levels, const fs::path& out, real step, bool moved_all_modes = false,
-          bool aft_body_cap = true) {
+/// Which linear sides a sweep computes.
+struct LinearForms {
+  bool moved_all_modes = false;  ///< also the moved steady flow in every mode, beside the run's (no CSV)
+  bool aft_body_cap = true;      ///< false: the m-term form without the aft-body cap
+};
+
+/// The table and CSV over `levels`; `out` empty: the table only.
+int sweep(const std::vector<Level>& levels, const fs::path& out, real step, LinearForms forms = {}) {
+  const bool moved_all_modes = forms.moved_all_modes;
   std::string csv =
       "# The zero-frequency limit of the full variant against the steady solver's derivative (docs/validation.md\n"
       "# sec. 5.3b), written by validation/seakeeping/stiffness_validation.cpp. Rows: force or moment (N, N m about\n"
@@ -344,7 +349,7 @@ int sweep(const std::vector<Level>& levels, const fs::path& out, real step, bool
     std::function<void(const UnsteadyDomain&)> inspect;
     if (moved_all_modes) inspect = [&](const UnsteadyDomain& d) { print_heave_forcing(d, problem.g); };
     const testing::QuasiSteadyStiffness k =
-        testing::quasi_steady_stiffness(problem, model.mass, options, step, moved_all_modes, inspect, aft_body_cap);
+        testing::quasi_steady_stiffness(problem, model.mass, options, step, moved_all_modes, inspect, forms.aft_body_cap);
     const std::string grid = fmt::format("{} x {} / {}", level.length_panels, level.girth_panels, level.points_per_wavelength);
     if (!k.failure.empty()) {
       std::cout << fmt::format("| {} | {} | a steady solve {} | | | |\n", level.label, grid, k.failure);
@@ -398,13 +403,14 @@ int main(int argc, char** argv) {
       for (const Level& level : levels) translation(level);
       return 0;
     }
-    if (first == "--moved-all") return sweep(levels, fs::path(), 1e-3, true);
-    if (first == "--wall-sided") return sweep(wall_sided_levels(), fs::path(), argc == 3 ? std::stod(argv[2]) : 1e-3, true);
+    if (first == "--moved-all") return sweep(levels, fs::path(), 1e-3, {.moved_all_modes = true});
+    if (first == "--wall-sided")
+      return sweep(wall_sided_levels(), fs::path(), argc == 3 ? std::stod(argv[2]) : 1e-3, {.moved_all_modes = true});
     if (first == "--no-cap") {
       std::vector<Level> uncapped = sweep_levels();
       const std::vector<Level> wall_sided = wall_sided_levels();
       uncapped.insert(uncapped.end(), wall_sided.begin(), wall_sided.end() - 1);  // the finest's held solves diverge
-      return sweep(uncapped, fs::path(), 1e-3, false, false);
+      return sweep(uncapped, fs::path(), 1e-3, {.aft_body_cap = false});
     }
     // The coarsest Wigley III level, or the S-175's medium one (as given or wall-sided).
     if (first == "--scan-trim") {
