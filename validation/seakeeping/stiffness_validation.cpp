@@ -392,7 +392,11 @@ int sweep(const std::vector<Level>& levels, const fs::path& out, real step, Line
 
 int main(int argc, char** argv) {
   const std::string first = argc >= 2 ? argv[1] : "";
-  if (argc > 3 || ((first == "--translation" || first == "--moved-all" || first == "--no-cap") && argc != 2)) {
+  const bool known_mode = first == "--scan-trim" || first == "--translation" || first == "--moved-all" ||
+                          first == "--wall-sided" || first == "--no-cap";
+  // An option it does not know is not an output folder.
+  if (argc > 3 || (first.starts_with("--") && !known_mode) ||
+      ((first == "--translation" || first == "--moved-all" || first == "--no-cap") && argc != 2)) {
     std::cerr << "usage: stiffness_validation [OUTPUT_FOLDER] [STEP] | --scan-trim [wigley|wall-sided] | --translation | --moved-all | "
                  "--wall-sided [STEP] | --no-cap\n";
     return 2;
